@@ -1,0 +1,9 @@
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+set(ETANK_CLI_SOURCES
+  main.cpp
+  tank_command.cpp
+  bench_command.cpp)
+add_executable(etank ${ETANK_CLI_SOURCES})
+target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(etank PRIVATE etank_tank etank_io CLI11::CLI11 fmt::fmt etank_warnings)

@@ -1,0 +1,40 @@
+// `etank bench`: quick in-binary speed figures (the Google Benchmark suite under bench/ is the reference).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "tank/energy_tank.hpp"
+
+namespace etank::cli {
+namespace {
+
+double tank_step_ns(int dofs, int iterations) {
+  tank::TankConfig config;
+  config.initial_energy_j = 1e300;  // never depletes: measures the open-gate path
+  tank::EnergyTank energy_tank(config);
+  std::vector<double> w(dofs, 0.5), w_bar(dofs), q0(dofs, 0.1), q1(dofs, 0.1001);
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < iterations; ++i) {
+    energy_tank.gate(w, w_bar);
+    energy_tank.update(w_bar, q0, q1);
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  volatile double sink = energy_tank.level();
+  (void)sink;
+  return std::chrono::duration<double, std::nano>(stop - start).count() / iterations;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Quick speed figures (see bench/ for the full suite)");
+  auto* tank_bench = bench->add_subcommand("tank", "ns per gate+update");
+  tank_bench->callback([] {
+    for (int dofs : {1, 7}) fmt::print("tank gate+update, {} DoF: {:.1f} ns\n", dofs, tank_step_ns(dofs, 5000000));
+  });
+  bench->require_subcommand(1);
+}
+
+}  // namespace etank::cli

@@ -1,0 +1,37 @@
+// etank: energy-aware reinforcement learning with virtual energy tanks.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "io/error.hpp"
+
+#ifndef ETANK_VERSION
+#define ETANK_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"etank — virtual energy tanks for passive reinforcement learning in robotics"};
+  app.set_version_flag("--version", std::string("etank ") + ETANK_VERSION);
+  app.require_subcommand(1);
+  etank::cli::add_tank_command(app);
+  etank::cli::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  } catch (const etank::UserError& error) {
+    std::fprintf(stderr, "etank: error: %s\n", error.what());
+    return 2;
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "etank: error: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "etank: internal error: %s\n", error.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+#pragma once
+// A results directory that appears complete or not at all. Everything is written into a hidden staging
+// directory beside the destination; commit() renames it into place. An existing non-empty destination is
+// refused unless overwrite is set (then it is replaced only at commit, so a failed run loses nothing).
+#include <filesystem>
+
+namespace etank::io {
+
+class StagedOutputDir {
+ public:
+  // Throws UserError if the destination already holds files (and !overwrite) or the parent is not writable.
+  StagedOutputDir(std::filesystem::path destination, bool overwrite);
+  ~StagedOutputDir();  // removes the staging directory unless committed
+  StagedOutputDir(const StagedOutputDir&) = delete;
+  StagedOutputDir& operator=(const StagedOutputDir&) = delete;
+
+  const std::filesystem::path& staging() const { return staging_; }  // write files here
+  const std::filesystem::path& destination() const { return destination_; }
+  void commit();
+
+ private:
+  std::filesystem::path destination_;
+  std::filesystem::path staging_;
+  bool overwrite_;
+  bool committed_ = false;
+};
+
+// True when path exists, is a directory and holds at least one entry.
+bool directory_has_entries(const std::filesystem::path& path);
+
+}  // namespace etank::io

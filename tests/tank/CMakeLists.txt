@@ -1,0 +1,13 @@
+etank_add_test(tank_test
+  SOURCES energy_tank_test.cpp task_energy_test.cpp passivity_monitor_test.cpp
+  LIBS etank_tank)
+etank_add_test(tank_property_test
+  SOURCES tank_property_test.cpp
+  LIBS etank_tank rapidcheck)
+etank_add_test(tank_theory_test
+  SOURCES exactness_test.cpp pbc_theorem_test.cpp
+  LIBS etank_tank)
+# Replaces global operator new to count allocations: a binary of its own so no other test is affected.
+etank_add_test(tank_allocation_test
+  SOURCES allocation_test.cpp
+  LIBS etank_tank)
