@@ -76,7 +76,10 @@ EnergyTank::EnergyTank(const TankConfig& config) : config_(config), level_j_(con
 
 bool EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) const {
   require_same_size(w.size(), w_bar.size(), "gated torque");
-  require_finite(w, "torque");
+  // One pass: w·0 is 0 for finite w and NaN otherwise, so a single check at the end finds any bad entry.
+  double poison = 0.0;
+  for (double value : w) poison += value * 0.0;
+  if (poison != 0.0) require_finite(w, "torque");  // names the culprit
   const bool open = !depleted();
   for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = open ? w[i] : 0.0;
   return open;
@@ -86,20 +89,27 @@ double EnergyTank::update(std::span<const double> w, std::span<const double> q_b
                           std::span<const double> q_after) {
   require_same_size(w.size(), q_before.size(), "q_before");
   require_same_size(w.size(), q_after.size(), "q_after");
-  require_finite(w, "torque");
-  require_finite(q_before, "q_before");
-  require_finite(q_after, "q_after");
   double work_j = 0.0;
   for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * (q_after[i] - q_before[i]);
+  // Any NaN/Inf input makes the sum non-finite (inf·0 and inf−inf are NaN): check the rare path only.
+  if (!std::isfinite(work_j)) {
+    require_finite(w, "torque");
+    require_finite(q_before, "q_before");
+    require_finite(q_after, "q_after");
+    fail("energy tank: actuator work overflows (" + number(work_j) + " J)");
+  }
   return account(work_j);
 }
 
 double EnergyTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
   require_same_size(w.size(), displacement.size(), "displacement");
-  require_finite(w, "torque");
-  require_finite(displacement, "displacement");
   double work_j = 0.0;
   for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * displacement[i];
+  if (!std::isfinite(work_j)) {
+    require_finite(w, "torque");
+    require_finite(displacement, "displacement");
+    fail("energy tank: actuator work overflows (" + number(work_j) + " J)");
+  }
   return account(work_j);
 }
 
