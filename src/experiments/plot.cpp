@@ -1,0 +1,123 @@
+#include "experiments/plot.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "io/error.hpp"
+
+namespace etank::experiments {
+
+namespace fs = std::filesystem;
+
+BandSeries summarize_runs(std::string label, const std::vector<double>& x,
+                          const std::vector<std::vector<double>>& runs, Band band) {
+  if (runs.empty()) throw std::invalid_argument("summarize_runs: no curve for '" + label + "'");
+  std::size_t length = x.size();
+  for (const auto& run : runs) length = std::min(length, run.size());
+  BandSeries series{std::move(label), {x.begin(), x.begin() + static_cast<long>(length)}, {}, {}, {}};
+  for (std::size_t i = 0; i < length; ++i) {
+    double sum = 0.0, lowest = runs[0][i], highest = runs[0][i];
+    for (const auto& run : runs) {
+      sum += run[i];
+      lowest = std::min(lowest, run[i]);
+      highest = std::max(highest, run[i]);
+    }
+    const double mean = sum / static_cast<double>(runs.size());
+    series.mean.push_back(mean);
+    if (band == Band::min_max) {
+      series.low.push_back(lowest);
+      series.high.push_back(highest);
+    } else {
+      double squares = 0.0;
+      for (const auto& run : runs) squares += (run[i] - mean) * (run[i] - mean);
+      const double std_dev = std::sqrt(squares / static_cast<double>(runs.size()));
+      series.low.push_back(mean - std_dev);
+      series.high.push_back(mean + std_dev);
+    }
+  }
+  return series;
+}
+
+namespace {
+
+// gnuplot single-quoted strings escape a quote by doubling it.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+constexpr std::array<const char*, 6> kColours = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+
+void write_series_data(const BandSeries& series, const fs::path& path) {
+  std::ofstream out(path);
+  for (std::size_t i = 0; i < series.x.size(); ++i) {
+    out << fmt::format("{} {} {} {}\n", series.x[i], series.mean[i], series.low[i], series.high[i]);
+  }
+  if (!out) throw UserError("cannot write plot data " + path.string());
+}
+
+std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, const fs::path& png) {
+  std::string s = "set terminal pngcairo size 960,600 enhanced font 'DejaVu Sans,11'\n";
+  s += "set output " + quoted(png.string()) + "\n";
+  s += "set title " + quoted(spec.title) + "\nset xlabel " + quoted(spec.x_label) + "\nset ylabel " +
+       quoted(spec.y_label) + "\nset grid\nset key top left\n";
+  if (spec.log_y) s += "set logscale y\n";
+  s += "plot ";
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
+    const std::string colour = kColours[i % kColours.size()];
+    const std::string file = quoted(data[i].string());
+    if (i) s += ", \\\n     ";
+    s += fmt::format("{} using 1:3:4 with filledcurves fs transparent solid 0.18 noborder lc rgb '{}' notitle, ",
+                     file, colour);
+    s += fmt::format("{} using 1:2 with lines lw 2 lc rgb '{}' title {}", file, colour,
+                     quoted(spec.series[i].label));
+  }
+  return s + "\n";
+}
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+void render_band_plot(const PlotSpec& spec, const fs::path& png_path) {
+  if (spec.series.empty()) throw std::invalid_argument("render_band_plot: no series for " + png_path.string());
+  const fs::path parent = png_path.has_parent_path() ? png_path.parent_path() : fs::path(".");
+  const fs::path work = parent / fmt::format(".plot-{}-{}", png_path.stem().string(), ::getpid());
+  std::error_code error;
+  fs::create_directories(work, error);
+  if (error) throw UserError("cannot create plot directory " + work.string() + ": " + error.message());
+  std::vector<fs::path> data;
+  for (std::size_t i = 0; i < spec.series.size(); ++i) {
+    data.push_back(work / fmt::format("series{}.dat", i));
+    write_series_data(spec.series[i], data.back());
+  }
+  const fs::path temp_png = work / "figure.png";
+  const fs::path script = work / "figure.gp";
+  std::ofstream(script) << script_for(spec, data, temp_png);
+  const fs::path log = work / "gnuplot.log";
+  const std::string command = fmt::format("gnuplot {} > {} 2>&1", quoted(script.string()), quoted(log.string()));
+  const int status = std::system(command.c_str());
+  const bool rendered = status == 0 && fs::file_size(temp_png, error) > 0 && !error;
+  if (rendered) fs::rename(temp_png, png_path, error);
+  std::string complaint = read_all(log);
+  fs::remove_all(work);
+  if (!rendered || error) {
+    if (complaint.empty()) complaint = "is gnuplot installed? (scripts/setup installs gnuplot-nox)";
+    for (char& c : complaint) c = (c == '\n') ? ' ' : c;  // one-line error
+    throw UserError("plot " + png_path.string() + " failed: gnuplot said: " + complaint.substr(0, 400));
+  }
+}
+
+}  // namespace etank::experiments
