@@ -1,4 +1,5 @@
 # etank_experiments: the paper's studies and the pieces they share (rollouts, policies by name, figures).
+find_package(fmt REQUIRED)
 add_library(etank_experiments
   plot.cpp)
 target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
