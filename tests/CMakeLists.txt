@@ -14,3 +14,6 @@ endfunction()
 
 add_subdirectory(tank)
 add_subdirectory(cli)
+if(TARGET etank_experiments)
+  add_subdirectory(experiments)
+endif()
