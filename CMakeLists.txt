@@ -18,6 +18,11 @@ option(ETANK_WERROR "Treat warnings as errors" OFF)
 
 add_library(etank_warnings INTERFACE)
 target_compile_options(etank_warnings INTERFACE -Wall -Wextra)
+# GCC 12 reports -Wrestrict inside libstdc++ for ordinary `"literal" + std::string` (GCC bug 105329):
+# a false positive that -Werror would turn into a broken build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(etank_warnings INTERFACE -Wno-restrict)
+endif()
 if(ETANK_WERROR)
   target_compile_options(etank_warnings INTERFACE -Werror)
 endif()

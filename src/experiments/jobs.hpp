@@ -1,0 +1,36 @@
+#pragma once
+// Runs command lines as child processes, at most `parallel` at a time, each with its output in a log file.
+// Studies run their stages this way: every stage is an ordinary `etank` command writing ordinary files, so a
+// study can be resumed, inspected or re-run stage by stage, and seeds use both cores without threads.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace etank::experiments {
+
+struct Job {
+  std::string name;                  // for messages, e.g. "train phi_inf seed 7"
+  std::vector<std::string> argv;     // argv[0] is the program path
+  std::filesystem::path log_path;    // stdout and stderr of the child
+};
+
+struct JobResult {
+  std::string name;
+  int exit_code = -1;                // 128 + signal when killed
+  double wall_s = 0.0;
+};
+
+// Called when a job finishes (in completion order), e.g. to print progress.
+using JobListener = std::function<void(const JobResult&)>;
+
+// Returns one result per job, in the order given. Throws UserError if a child cannot be started.
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobListener& on_finish = {});
+
+// Path of the running executable (/proc/self/exe), so a study can call its own binary.
+std::filesystem::path current_executable();
+
+// Last lines of a log file, for error messages that point at the cause.
+std::string log_tail(const std::filesystem::path& log_path, int lines);
+
+}  // namespace etank::experiments
