@@ -35,8 +35,19 @@ pid_t spawn(const Job& job) {
   std::vector<char*> argv;
   for (const auto& arg : job.argv) argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
+  std::vector<std::string> environment = job.extra_environment;
+  for (char** entry = environ; *entry; ++entry) {
+    const std::string current(*entry);
+    const std::string name = current.substr(0, current.find('='));
+    bool replaced = false;
+    for (const auto& extra : job.extra_environment) replaced |= extra.rfind(name + "=", 0) == 0;
+    if (!replaced) environment.push_back(current);
+  }
+  std::vector<char*> envp;
+  for (auto& entry : environment) envp.push_back(entry.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) {
     throw UserError("cannot start " + job.name + " (" + job.argv[0] + "): " + std::generic_category().message(error));

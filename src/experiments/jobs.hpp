@@ -13,6 +13,7 @@ struct Job {
   std::string name;                  // for messages, e.g. "train phi_inf seed 7"
   std::vector<std::string> argv;     // argv[0] is the program path
   std::filesystem::path log_path;    // stdout and stderr of the child
+  std::vector<std::string> extra_environment;  // "NAME=value" entries added to (or replacing in) ours
 };
 
 struct JobResult {

@@ -22,7 +22,7 @@ class JobsTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   Job shell(const std::string& name, const std::string& script) {
-    return Job{name, {"/bin/sh", "-c", script}, dir_ / (name + ".log")};
+    return Job{name, {"/bin/sh", "-c", script}, dir_ / (name + ".log"), {}};
   }
   std::string read(const fs::path& p) {
     std::ifstream in(p);
@@ -59,8 +59,15 @@ TEST_F(JobsTest, NeverRunsMoreThanTheParallelLimit) {
   EXPECT_EQ(read(trace), "in\nout\nin\nout\nin\nout\nin\nout\n");
 }
 
+TEST_F(JobsTest, ExtraEnvironmentReachesTheChild) {
+  Job job = shell("env", "echo $ETANK_JOB_TEST_VALUE");
+  job.extra_environment = {"ETANK_JOB_TEST_VALUE=42"};
+  run_jobs({job}, 1);
+  EXPECT_EQ(read(dir_ / "env.log"), "42\n");
+}
+
 TEST_F(JobsTest, MissingProgramIsReported) {
-  EXPECT_THROW(run_jobs({Job{"ghost", {"/no/such/program"}, dir_ / "ghost.log"}}, 1), UserError);
+  EXPECT_THROW(run_jobs({Job{"ghost", {"/no/such/program"}, dir_ / "ghost.log", {}}}, 1), UserError);
 }
 
 TEST(CurrentExecutable, PointsAtThisTestBinary) {
