@@ -1,7 +1,10 @@
 # etank_experiments: the paper's studies and the pieces they share (rollouts, policies by name, figures).
 find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
 add_library(etank_experiments
   jobs.cpp
+  pendulum_report.cpp
+  pendulum_study.cpp
   plot.cpp)
 target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(etank_experiments PUBLIC etank_io fmt::fmt PRIVATE etank_warnings)
+target_link_libraries(etank_experiments PUBLIC etank_io fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
