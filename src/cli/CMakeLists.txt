@@ -3,7 +3,9 @@ find_package(fmt REQUIRED)
 set(ETANK_CLI_SOURCES
   main.cpp
   tank_command.cpp
-  bench_command.cpp)
+  bench_command.cpp
+  reproduce_pendulum_command.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
-target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(etank PRIVATE etank_tank etank_io CLI11::CLI11 fmt::fmt etank_warnings)
+target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
+                                 ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+target_link_libraries(etank PRIVATE etank_tank etank_io etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)

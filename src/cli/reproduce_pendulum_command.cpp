@@ -1,0 +1,60 @@
+// `etank reproduce pendulum`: the paper's Pendulum study (Fig. 6) in one command.
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "experiments/pendulum_study.hpp"
+
+namespace etank::cli {
+namespace {
+
+struct ReproduceOptions {
+  std::string profile = "quick";
+  std::string seeds = "0,7,11,17,29";
+  std::string agents;
+  std::string config;
+  std::string out;
+  int jobs = 2;
+  double margin = 0.0;
+};
+
+std::filesystem::path default_config(const std::string& name) {
+  if (const char* dir = std::getenv("ETANK_CONFIGS")) return std::filesystem::path(dir) / name;
+  return std::filesystem::path(ETANK_CONFIG_DIR) / name;
+}
+
+void run(const ReproduceOptions& o) {
+  experiments::PendulumStudyOptions options;
+  options.profile = experiments::pendulum_profile(o.profile);
+  options.seeds = experiments::parse_seed_list(o.seeds);
+  options.agents = experiments::parse_agent_list(o.agents);
+  options.config_path = o.config.empty() ? default_config("pendulum.yaml") : std::filesystem::path(o.config);
+  options.out_dir = o.out;
+  options.jobs = o.jobs;
+  options.margin = o.margin;
+  experiments::run_pendulum_study(options);
+  fmt::print("figures: {}\nsummary: {}\n", (options.out_dir / "figures").string(),
+             (options.out_dir / "summary.md").string());
+}
+
+}  // namespace
+
+void add_reproduce_pendulum_command(CLI::App& reproduce) {
+  auto* cmd = reproduce.add_subcommand("pendulum", "Fig. 6: train φ∞ and φ_e0, measure e*, compare in inference");
+  auto o = std::make_shared<ReproduceOptions>();
+  cmd->add_option("--profile", o->profile, "quick (minutes, the README's main job), paper (Table I) or smoke");
+  cmd->add_option("--seeds", o->seeds, "Comma-separated seeds (the paper: 0,7,11,17,29)");
+  cmd->add_option("--agents", o->agents, "Extra agents: phi_e0_state adds the Extended State variant");
+  cmd->add_option("--config", o->config, "Training config (default: configs/pendulum.yaml)");
+  cmd->add_option("--out", o->out, "Study directory (re-running resumes it)")->required();
+  cmd->add_option("--jobs", o->jobs, "Seeds trained in parallel processes")->check(CLI::Range(1, 64));
+  cmd->add_option("--margin", o->margin, "e0 = e*(φ∞)·(1 + margin) for φ_e0 (the paper: 0)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace etank::cli
