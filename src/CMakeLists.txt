@@ -6,6 +6,7 @@
 #   etank_experiments — the paper's studies
 add_subdirectory(tank)
 add_subdirectory(io)
+add_subdirectory(config)
 if(ETANK_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()

@@ -26,12 +26,12 @@ StudyProfile pendulum_profile(const std::string& name) {
   // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
   if (name == "paper") return {"paper", {}, 100};
   if (name == "quick") {
-    return {"quick", {"train.epochs=12", "train.steps_before_training=2500", "train.gradient_steps=1000"}, 30};
+    return {"quick", {"schedule.epochs=12"}, 30};
   }
   if (name == "smoke") {
     return {"smoke",
-            {"train.epochs=2", "train.steps_per_epoch=500", "train.steps_before_training=250",
-             "train.gradient_steps=20", "train.batch_size=32", "train.buffer_capacity=5000"},
+            {"schedule.epochs=2", "schedule.steps_per_epoch=500", "schedule.steps_before_training=250",
+             "schedule.gradient_steps=20", "sac.batch_size=32", "sac.buffer_capacity=5000"},
             3};
   }
   throw UserError("unknown study profile '" + name + "' (known: quick, paper, smoke)");
