@@ -1,0 +1,79 @@
+#include "sim/model.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cstdlib>
+#include <string>
+#include <system_error>
+
+#include "io/error.hpp"
+
+#ifndef ETANK_ASSET_DIR
+#error "ETANK_ASSET_DIR must be defined by the build (the source tree's assets/ directory)"
+#endif
+
+namespace etank::sim {
+
+ModelPtr load_model(const std::filesystem::path& mjcf_path) {
+  std::error_code ignored;
+  if (!std::filesystem::is_regular_file(mjcf_path, ignored)) {
+    throw UserError(fmt::format("cannot load MJCF '{}': no such file", mjcf_path.string()));
+  }
+  std::array<char, 1024> error{};
+  mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  if (model == nullptr) {
+    std::string message(error.data());
+    for (char& c : message) {
+      if (c == '\n' || c == '\r') c = ' ';  // the CLI reports errors on one line
+    }
+    throw UserError(fmt::format("cannot load MJCF '{}': {}", mjcf_path.string(), message));
+  }
+  return ModelPtr(model);
+}
+
+DataPtr make_data(const mjModel& model) {
+  mjData* data = mj_makeData(&model);
+  if (data == nullptr) throw std::bad_alloc();
+  return DataPtr(data);
+}
+
+std::filesystem::path asset_directory() {
+  if (const char* from_env = std::getenv("ETANK_ASSETS"); from_env != nullptr && *from_env != '\0') {
+    return std::filesystem::path(from_env);
+  }
+  return std::filesystem::path(ETANK_ASSET_DIR);
+}
+
+std::filesystem::path find_asset(const std::filesystem::path& relative_path) {
+  const std::filesystem::path path =
+      relative_path.is_absolute() ? relative_path : asset_directory() / relative_path;
+  std::error_code ignored;
+  if (!std::filesystem::is_regular_file(path, ignored)) {
+    throw UserError(fmt::format("asset '{}' not found (looked for '{}'; set ETANK_ASSETS to the assets "
+                                "directory)",
+                                relative_path.string(), path.string()));
+  }
+  return path;
+}
+
+int require_id(const mjModel& model, mjtObj type, std::string_view name) {
+  const std::string name_string(name);
+  const int id = mj_name2id(&model, type, name_string.c_str());
+  if (id >= 0) return id;
+  const char* kind = type == mjOBJ_BODY ? "body" : type == mjOBJ_JOINT ? "joint"
+                     : type == mjOBJ_ACTUATOR ? "actuator" : type == mjOBJ_SITE ? "site" : "object";
+  const int count = type == mjOBJ_BODY ? model.nbody : type == mjOBJ_JOINT ? model.njnt
+                    : type == mjOBJ_ACTUATOR ? model.nu : type == mjOBJ_SITE ? model.nsite : 0;
+  std::string known;
+  for (int i = 0; i < count; ++i) {
+    const char* other = mj_id2name(&model, type, i);
+    if (other == nullptr || *other == '\0') continue;
+    known += known.empty() ? "" : ", ";
+    known += other;
+  }
+  throw UserError(fmt::format("the model has no {} named '{}' (known: {})", kind, name,
+                              known.empty() ? "none" : known));
+}
+
+}  // namespace etank::sim

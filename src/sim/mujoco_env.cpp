@@ -1,0 +1,271 @@
+#include "sim/mujoco_env.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include "io/error.hpp"
+
+namespace etank::sim {
+namespace {
+
+int whole_substeps(const mjModel& model, double control_dt_s, const std::string& name) {
+  const double physics_dt_s = model.opt.timestep;
+  const double ratio = control_dt_s / physics_dt_s;
+  const long rounded = std::lround(ratio);
+  if (!(physics_dt_s > 0.0) || rounded < 1 || std::abs(ratio - static_cast<double>(rounded)) > 1e-9) {
+    throw UserError(fmt::format("environment '{}': control period {} s is not a whole number of physics "
+                                "timesteps ({} s)",
+                                name, control_dt_s, physics_dt_s));
+  }
+  return static_cast<int>(rounded);
+}
+
+const char* actuator_name(const mjModel& model, int actuator) {
+  const char* name = mj_id2name(&model, mjOBJ_ACTUATOR, actuator);
+  return name != nullptr ? name : "(unnamed)";
+}
+
+}  // namespace
+
+MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
+                     const TransducerFactory& make_transducer)
+    : model_(std::move(model)),
+      gate_enabled_(options.gate_enabled),
+      tank_(options.tank),
+      monitor_(options.passivity_tolerance_j) {
+  assert(model_ != nullptr);
+  // The passivity check needs MuJoCo's own E = potential + kinetic energy, whatever the MJCF says.
+  model_->opt.enableflags |= mjENBL_ENERGY;
+  data_ = make_data(*model_);
+  collect_accounted_joints();
+  transducer_ = make_transducer(*model_);
+  assert(transducer_ != nullptr);
+
+  substeps_ = whole_substeps(*model_, task.control_dt_s, task.name);
+  spec_.name = task.name;
+  spec_.observation_size = task.observation_size;
+  spec_.action_size = transducer_->action_size();
+  spec_.reward_min = task.reward_min;
+  spec_.reward_max = task.reward_max;
+  spec_.physics_dt_s = model_->opt.timestep;
+  spec_.control_dt_s = task.control_dt_s;
+  spec_.max_episode_steps = task.max_episode_steps;
+  spec_.joint_count = accounted_dofs_.size();
+  spec_.metric_names = std::move(task.metric_names);
+
+  const std::size_t joints = accounted_dofs_.size();
+  wrenched_bodies_.reserve(model_->nbody);
+  qpos_start_.resize(model_->nq);
+  body_com_start_.resize(3 * model_->nbody);
+  body_quat_start_.resize(4 * model_->nbody);
+  displacement_.resize(model_->nv);
+  for (auto* buffer : {&substep_dq_, &substep_tau_, &tau_sum_, &tau_mean_, &q_, &qdot_}) buffer->resize(joints);
+  observation_.resize(spec_.observation_size);
+  metrics_.resize(spec_.metric_names.size());
+}
+
+// Collects the accounted joints and refuses actuators the gate could not switch off exactly.
+void MujocoEnv::collect_accounted_joints() {
+  for (int a = 0; a < model_->nu; ++a) {
+    if (model_->actuator_trntype[a] != mjTRN_JOINT) {
+      throw UserError(fmt::format("actuator '{}' does not drive a joint directly; the tank accounts joint "
+                                  "torques, so only joint transmissions are supported",
+                                  actuator_name(*model_, a)));
+    }
+    if (model_->actuator_dyntype[a] != mjDYN_NONE || model_->actuator_biastype[a] != mjBIAS_NONE) {
+      throw UserError(fmt::format("actuator '{}' has activation dynamics or a bias term, so zero control "
+                                  "would not mean zero torque (the tank gate needs that): use a motor",
+                                  actuator_name(*model_, a)));
+    }
+    const int joint = model_->actuator_trnid[2 * a];
+    const int type = model_->jnt_type[joint];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
+      throw UserError(fmt::format("actuator '{}' drives a ball or free joint; only hinge and slide joints "
+                                  "are supported",
+                                  actuator_name(*model_, a)));
+    }
+    const int dof = model_->jnt_dofadr[joint];
+    if (std::find(accounted_dofs_.begin(), accounted_dofs_.end(), dof) == accounted_dofs_.end()) {
+      accounted_dofs_.push_back(dof);
+      accounted_qpos_.push_back(model_->jnt_qposadr[joint]);
+    }
+  }
+}
+
+int MujocoEnv::body_id(std::string_view name) const { return require_id(*model_, mjOBJ_BODY, name); }
+
+void MujocoEnv::set_external_wrench(int body, const double (&force_n)[3], const double (&torque_nm)[3]) {
+  assert(body > 0 && body < model_->nbody);  // body 0 is the world
+  mjtNum* wrench = data_->xfrc_applied + 6 * body;
+  std::copy(force_n, force_n + 3, wrench);
+  std::copy(torque_nm, torque_nm + 3, wrench + 3);
+  if (std::find(wrenched_bodies_.begin(), wrenched_bodies_.end(), body) == wrenched_bodies_.end()) {
+    wrenched_bodies_.push_back(body);  // capacity reserved: no allocation
+  }
+}
+
+void MujocoEnv::clear_external_wrenches() {
+  mju_zero(data_->xfrc_applied, 6 * model_->nbody);
+  wrenched_bodies_.clear();
+}
+
+envs::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
+  if (seed) rng_.seed(*seed);
+  mj_resetData(model_.get(), data_.get());
+  clear_external_wrenches();
+  reset_state(*data_, rng_);
+  mj_forward(model_.get(), data_.get());
+  tank_.reset();
+  monitor_.reset();
+  storage_j_ = mechanical_energy_j() + tank_.level();
+  std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
+  std::fill(tau_mean_.begin(), tau_mean_.end(), 0.0);
+  observe(*data_, observation_);
+  envs::ResetResult result;
+  result.observation = observation_;
+  result.info = make_info(0.0, 0.0, envs::StepInfo::kNotAvailable);
+  return result;
+}
+
+envs::StepResult MujocoEnv::step(std::span<const double> action) {
+  check_action(action);
+  std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
+  double delta_e_j = 0.0;
+  double port_work_j = 0.0;
+  for (int substep = 0; substep < substeps_; ++substep) {
+    run_substep(action);
+    delta_e_j += substep_delta_e_j_;
+    port_work_j += substep_port_work_j_;
+  }
+  check_simulation_healthy();
+  for (std::size_t i = 0; i < tau_sum_.size(); ++i) tau_mean_[i] = tau_sum_[i] / substeps_;
+
+  const double storage_after_j = mechanical_energy_j() + tank_.level();
+  const double residual_j = monitor_.record(storage_j_, storage_after_j, port_work_j);
+  storage_j_ = storage_after_j;
+
+  envs::StepResult result;
+  observe(*data_, observation_);
+  result.observation = observation_;
+  result.reward = reward(*data_, tau_mean_);
+  result.terminated = is_terminal(*data_);
+  result.info = make_info(delta_e_j, port_work_j, residual_j);
+  return result;
+}
+
+// One physics substep of the loop in the header comment.
+void MujocoEnv::run_substep(std::span<const double> action) {
+  std::span<double> ctrl(data_->ctrl, model_->nu);
+  transducer_->compute_controls(*model_, *data_, action, ctrl);
+  if (gate_enabled_) tank_.gate(ctrl, ctrl);
+  save_substep_start();
+  integrate_substep();
+
+  mj_differentiatePos(model_.get(), displacement_.data(), 1.0, qpos_start_.data(), data_->qpos);
+  for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) {
+    substep_dq_[i] = displacement_[accounted_dofs_[i]];
+    tau_sum_[i] += substep_tau_[i];
+  }
+  substep_delta_e_j_ = tank_.update_with_displacement(substep_tau_, substep_dq_);
+  substep_port_work_j_ = substep_port_work_j();
+}
+
+void MujocoEnv::save_substep_start() {
+  std::copy(data_->qpos, data_->qpos + model_->nq, qpos_start_.begin());
+  for (int body : wrenched_bodies_) {
+    std::copy(data_->xipos + 3 * body, data_->xipos + 3 * body + 3, body_com_start_.begin() + 3 * body);
+    std::copy(data_->xquat + 4 * body, data_->xquat + 4 * body + 4, body_quat_start_.begin() + 4 * body);
+  }
+}
+
+// MuJoCo's mj_step split where the torque must be read: it is the actuator force of the substep's start
+// state and is held over the substep (controls are constant; bias-free motors have constant moment arms).
+void MujocoEnv::integrate_substep() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (m->opt.integrator == mjINT_RK4) {
+    mj_forwardSkip(m, d, mjSTAGE_VEL, 0);  // position/velocity stages are current: actuation onwards
+    read_applied_torque();
+    mj_checkAcc(m, d);
+    mj_RungeKutta(m, d, 4);
+  } else {
+    mj_step2(m, d);  // Euler or implicit: forces evaluated once, at the start state
+    read_applied_torque();
+  }
+  // Position and velocity stages (and MuJoCo's energy) of the new state: the next substep's start, or
+  // E_{k+1} and the observation after the last substep — no extra mj_forward per step.
+  mj_step1(m, d);
+}
+
+void MujocoEnv::read_applied_torque() {
+  for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) {
+    substep_tau_[i] = data_->qfrc_actuator[accounted_dofs_[i]];
+  }
+}
+
+double MujocoEnv::substep_port_work_j() const {
+  double work_j = 0.0;
+  for (int body : wrenched_bodies_) {
+    const mjtNum* wrench = data_->xfrc_applied + 6 * body;
+    const mjtNum* com_start = body_com_start_.data() + 3 * body;
+    const mjtNum* com_end = data_->xipos + 3 * body;
+    for (int axis = 0; axis < 3; ++axis) work_j += wrench[axis] * (com_end[axis] - com_start[axis]);
+    mjtNum rotation_local[3], rotation_world[3];
+    mju_subQuat(rotation_local, data_->xquat + 4 * body, body_quat_start_.data() + 4 * body);
+    mju_rotVecQuat(rotation_world, rotation_local, body_quat_start_.data() + 4 * body);
+    work_j += mju_dot3(wrench + 3, rotation_world);
+  }
+  return work_j;
+}
+
+void MujocoEnv::check_action(std::span<const double> action) const {
+  if (action.size() != spec_.action_size) {
+    throw std::invalid_argument(fmt::format("environment '{}': action has {} components, expected {}",
+                                            spec_.name, action.size(), spec_.action_size));
+  }
+  for (std::size_t i = 0; i < action.size(); ++i) {
+    if (!std::isfinite(action[i])) {
+      throw std::invalid_argument(
+          fmt::format("environment '{}': action component {} is {}", spec_.name, i, action[i]));
+    }
+  }
+}
+
+// MuJoCo silently resets the state on NaN/huge values (and counts a warning): that would fake the energy
+// books, so it is an error here.
+void MujocoEnv::check_simulation_healthy() const {
+  for (int warning : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+    if (data_->warning[warning].number > 0) {
+      throw std::runtime_error(fmt::format("environment '{}': simulation diverged at t = {} s (MuJoCo "
+                                           "reset a non-finite state)",
+                                           spec_.name, data_->time));
+    }
+  }
+}
+
+envs::StepInfo MujocoEnv::make_info(double delta_e_j, double port_work_j, double residual_j) {
+  for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) {
+    q_[i] = data_->qpos[accounted_qpos_[i]];
+    qdot_[i] = data_->qvel[accounted_dofs_[i]];
+  }
+  compute_metrics(*data_, metrics_);
+  envs::StepInfo info;
+  info.delta_e_j = delta_e_j;
+  info.tank_level_j = tank_.level();
+  info.energy_spent_j = tank_.spent();
+  info.tank_depleted = tank_.depleted();
+  info.mech_energy_j = mechanical_energy_j();
+  info.port_work_j = port_work_j;
+  info.passivity_residual_j = residual_j;
+  info.q = q_;
+  info.qdot = qdot_;
+  info.tau = tau_mean_;
+  info.metrics = metrics_;
+  return info;
+}
+
+}  // namespace etank::sim
