@@ -4,7 +4,9 @@ set(ETANK_CLI_SOURCES
   main.cpp
   tank_command.cpp
   bench_command.cpp
-  reproduce_pendulum_command.cpp)
+  reproduce_pendulum_command.cpp
+  evaluate_command.cpp
+  env_options.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
                                  ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   etank::cli::add_tank_command(app);
   etank::cli::add_bench_command(app);
+  etank::cli::add_evaluate_command(app);
   auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments end to end");
   reproduce->require_subcommand(1);
   etank::cli::add_reproduce_pendulum_command(*reproduce);

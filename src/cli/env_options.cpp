@@ -1,0 +1,67 @@
+#include "cli/env_options.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "io/error.hpp"
+#include "wrappers/force_field.hpp"
+
+namespace etank::cli {
+
+void add_env_options(CLI::App& command, EnvOptions& options) {
+  command.add_option("--env", options.env, "Environment name (pendulum, ...)");
+  command.add_option("--tank", options.tank_mode,
+                     "Tank mode: off (measure only), inference (gate), extended_termination, extended_state");
+  command.add_option("--tank-init", options.tank_init_j, "Initial tank energy e0 [J]");
+  command.add_option("--tank-threshold", options.tank_threshold_j, "Depletion threshold ε [J]");
+  command.add_option("--tank-rule", options.tank_rule, "Tank update rule: no_refill (the paper) or exact");
+  command.add_option("--tank-max", options.tank_max_j, "Saturation of refills e_max [J] (exact rule only)");
+  command.add_option("--force", options.force,
+                     "Constant external force on a body, world frame [N], from agent step STEP on: "
+                     "BODY:FX,FY,FZ[@STEP]");
+  command.add_option("--passivity-tol", options.passivity_tolerance_j,
+                     "Residual above which a step counts as a passivity violation [J]");
+}
+
+envs::EnvConfig to_env_config(const EnvOptions& options) {
+  envs::EnvConfig config;
+  config.name = options.env;
+  config.tank_mode = envs::parse_tank_mode(options.tank_mode);
+  try {
+    config.tank.rule = tank::parse_update_rule(options.tank_rule);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(fmt::format("--tank-rule: {}", error.what()));
+  }
+  config.tank.initial_energy_j = options.tank_init_j;
+  config.tank.threshold_j = options.tank_threshold_j;
+  config.tank.max_energy_j = options.tank_max_j;
+  try {
+    tank::validate(config.tank);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(fmt::format("--tank-init/--tank-threshold/--tank-max: {}", error.what()));
+  }
+  if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
+  if (!std::isfinite(options.passivity_tolerance_j) || options.passivity_tolerance_j < 0.0) {
+    throw UserError(fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
+  }
+  config.passivity_tolerance_j = options.passivity_tolerance_j;
+  return config;
+}
+
+nlohmann::json to_json(const EnvOptions& options) {
+  nlohmann::json json = {
+      {"env", options.env},
+      {"tank", options.tank_mode},
+      {"tank_init_j", options.tank_init_j},
+      {"tank_threshold_j", options.tank_threshold_j},
+      {"tank_rule", options.tank_rule},
+      {"passivity_tol_j", options.passivity_tolerance_j},
+  };
+  json["tank_max_j"] = options.tank_max_j ? nlohmann::json(*options.tank_max_j) : nlohmann::json(nullptr);
+  json["force"] = options.force ? nlohmann::json(*options.force) : nlohmann::json(nullptr);
+  return json;
+}
+
+}  // namespace etank::cli

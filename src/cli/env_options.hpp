@@ -1,0 +1,34 @@
+#pragma once
+// The environment flags shared by the commands that run an environment (evaluate, train, task-energy):
+//   --env NAME  --tank off|inference|extended_termination|extended_state  --tank-init E  --tank-threshold EPS
+//   --tank-rule no_refill|exact  --tank-max E  --force BODY:FX,FY,FZ[@STEP]  --passivity-tol J
+// Values are checked when converted (to_env_config), so every mistake is one UserError line naming the flag.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+#include "envs/registry.hpp"
+
+namespace etank::cli {
+
+struct EnvOptions {
+  std::string env = "pendulum";
+  std::string tank_mode = "off";
+  double tank_init_j = 1.0;
+  double tank_threshold_j = 0.0;
+  std::string tank_rule = "no_refill";
+  std::optional<double> tank_max_j;
+  std::optional<std::string> force;
+  double passivity_tolerance_j = 1e-6;
+};
+
+void add_env_options(CLI::App& command, EnvOptions& options);
+
+// Throws UserError naming the flag and its value.
+envs::EnvConfig to_env_config(const EnvOptions& options);
+
+nlohmann::json to_json(const EnvOptions& options);
+
+}  // namespace etank::cli

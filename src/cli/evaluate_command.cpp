@@ -1,0 +1,122 @@
+// `etank evaluate`: runs a policy in an environment for N episodes, with the tank in any of its modes, and
+// writes episodes.csv, summary.json (and steps.csv with --log-steps) into a directory that appears complete
+// or not at all.
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/env_options.hpp"
+#include "envs/registry.hpp"
+#include "experiments/policy_factory.hpp"
+#include "experiments/rollout.hpp"
+#include "experiments/rollout_files.hpp"
+#include "io/atomic_file.hpp"
+#include "io/error.hpp"
+#include "io/output_dir.hpp"
+
+namespace etank::cli {
+namespace {
+
+struct EvaluateOptions {
+  EnvOptions env;
+  std::string policy = "zero";
+  int episodes = 10;
+  std::uint64_t seed = 0;
+  std::string out;
+  bool log_steps = false;
+  bool overwrite = false;
+};
+
+nlohmann::json arguments_json(const EvaluateOptions& o) {
+  nlohmann::json json = to_json(o.env);
+  json["policy"] = o.policy;
+  json["episodes"] = o.episodes;
+  json["seed"] = o.seed;
+  json["out"] = o.out;
+  json["log_steps"] = o.log_steps;
+  return json;
+}
+
+// A one-line bar redrawn in place on a terminal; one plain line per episode otherwise (logs, pipes).
+std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter() {
+  const bool terminal = ::isatty(::fileno(stdout)) != 0;
+  return [terminal](const experiments::EpisodeRecord& e, int total) {
+    const int done = e.episode + 1;
+    if (terminal) {
+      const int width = 30;
+      const int filled = done * width / total;
+      fmt::print("\r[{}{}] {}/{} episodes", std::string(filled, '#'), std::string(width - filled, ' '), done,
+                 total);
+      if (done == total) fmt::print("\n");
+    } else {
+      fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.6f} J, tank {:.6f} J{}\n", done, total,
+                 e.return_sum, e.steps, e.energy_spent_j, e.tank_final_j, e.depleted ? ", depleted" : "");
+    }
+    std::fflush(stdout);
+  };
+}
+
+void run_evaluate(const EvaluateOptions& o) {
+  if (o.episodes < 1) throw UserError(fmt::format("--episodes {} must be at least 1", o.episodes));
+  // Everything that can be refused is checked before the output directory is touched.
+  const envs::EnvConfig config = to_env_config(o.env);
+  std::unique_ptr<envs::Env> env = envs::make_env(config);
+  std::unique_ptr<rl::Policy> policy = experiments::make_policy(o.policy, env->spec(), o.seed);
+  io::StagedOutputDir out(o.out, o.overwrite);
+
+  std::optional<std::ofstream> steps_file;
+  std::optional<experiments::StepsCsvSink> steps_sink;
+  if (o.log_steps) {
+    steps_file.emplace(out.staging() / "steps.csv");
+    if (!*steps_file) throw UserError(fmt::format("cannot write {}", (out.staging() / "steps.csv").string()));
+    steps_sink.emplace(*steps_file, env->spec());
+  }
+  experiments::RolloutOptions rollout;
+  rollout.episodes = o.episodes;
+  rollout.seed = o.seed;
+  rollout.policy_name = o.policy;
+  rollout.step_sink = steps_sink ? &*steps_sink : nullptr;
+  rollout.on_episode_done = progress_reporter();
+  const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
+
+  if (steps_file) {
+    steps_file->close();
+    if (!*steps_file) throw UserError(fmt::format("cannot write {}", (out.staging() / "steps.csv").string()));
+  }
+  std::ostringstream episodes_csv;
+  experiments::write_episodes_csv(episodes_csv, result);
+  io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());
+  const nlohmann::json summary = experiments::summary_json(result, arguments_json(o));
+  io::write_file_atomic(out.staging() / "summary.json", summary.dump(2) + "\n");
+  out.commit();
+
+  fmt::print("{} episodes of '{}' on {} (tank {}): mean return {:.4f}, e* estimate {:.6f} J, {} depleted, "
+             "max passivity residual {:.3g} J → {}\n",
+             o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(),
+             summary["task_energy_estimate_j"].get<double>(), summary["depletions"].get<int>(),
+             experiments::summarize(result).max_passivity_residual_j, o.out);
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("evaluate", "Run a policy for N episodes and log every joule");
+  auto o = std::make_shared<EvaluateOptions>();
+  add_env_options(*cmd, o->env);
+  cmd->add_option("--policy", o->policy, "zero | random | constant:V[,V...] | sine:AMPLITUDE,FREQ_HZ");
+  cmd->add_option("--episodes", o->episodes, "Number of episodes");
+  cmd->add_option("--seed", o->seed, "Base seed (episode i uses a seed derived from it)");
+  cmd->add_option("--out", o->out, "Results directory (written atomically)")->required();
+  cmd->add_flag("--log-steps", o->log_steps, "Also write steps.csv, one row per agent step");
+  cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
+  cmd->callback([o] { run_evaluate(*o); });
+}
+
+}  // namespace etank::cli

@@ -1,0 +1,80 @@
+#include "experiments/policy_factory.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <system_error>
+#include <vector>
+
+#include "io/error.hpp"
+#include "rl/scripted_policies.hpp"
+
+namespace etank::experiments {
+namespace {
+
+constexpr const char* kKnownPolicies = "zero, random, constant:V[,V...], sine:AMPLITUDE,FREQ_HZ";
+
+std::vector<double> parse_numbers(std::string_view policy, std::string_view list) {
+  std::vector<double> values;
+  while (true) {
+    const std::size_t comma = list.find(',');
+    const std::string_view field = list.substr(0, comma);
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (field.empty() || error != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
+      throw UserError(fmt::format("policy '{}': '{}' is not a finite number", policy, field));
+    }
+    values.push_back(value);
+    if (comma == std::string_view::npos) return values;
+    list = list.substr(comma + 1);
+  }
+}
+
+void require_normalised(std::string_view policy, double value) {
+  if (std::abs(value) > 1.0) {
+    throw UserError(fmt::format("policy '{}': {} is outside [-1, 1] (actions are normalised)", policy, value));
+  }
+}
+
+std::unique_ptr<rl::Policy> make_constant(std::string_view spec, std::string_view args, const envs::EnvSpec& env) {
+  std::vector<double> values = parse_numbers(spec, args);
+  for (double value : values) require_normalised(spec, value);
+  if (values.size() == 1) values.assign(env.action_size, values[0]);
+  if (values.size() != env.action_size) {
+    throw UserError(fmt::format("policy '{}': {} values given, but environment '{}' has {} action "
+                                "dimensions (give one value, or one per dimension)",
+                                spec, values.size(), env.name, env.action_size));
+  }
+  return std::make_unique<rl::ConstantPolicy>(std::move(values));
+}
+
+std::unique_ptr<rl::Policy> make_sine(std::string_view spec, std::string_view args, const envs::EnvSpec& env) {
+  const std::vector<double> values = parse_numbers(spec, args);
+  if (values.size() != 2) {
+    throw UserError(fmt::format("policy '{}': expected sine:AMPLITUDE,FREQ_HZ (2 values), got {}", spec,
+                                values.size()));
+  }
+  require_normalised(spec, values[0]);
+  if (values[1] < 0.0) throw UserError(fmt::format("policy '{}': frequency {} Hz is negative", spec, values[1]));
+  return std::make_unique<rl::SinePolicy>(env.action_size, values[0], values[1], env.control_dt_s);
+}
+
+}  // namespace
+
+std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSpec& env, std::uint64_t seed) {
+  const std::size_t colon = spec.find(':');
+  const std::string_view kind = spec.substr(0, colon);
+  const std::string_view args = colon == std::string_view::npos ? std::string_view() : spec.substr(colon + 1);
+  const bool has_args = colon != std::string_view::npos;
+
+  if (kind == "zero" && !has_args) return std::make_unique<rl::ZeroPolicy>(env.action_size);
+  if (kind == "random" && !has_args) return std::make_unique<rl::RandomPolicy>(env.action_size, seed);
+  if (kind == "constant" && has_args) return make_constant(spec, args, env);
+  if (kind == "sine" && has_args) return make_sine(spec, args, env);
+  // More policy kinds go here, each one branch: "runs/<dir>" (trained SAC run, issue 4),
+  // "torchscript:<file>" (issue 4), "scripted:door" (issue 6).
+  throw UserError(fmt::format("unknown policy '{}' (known: {})", spec, kKnownPolicies));
+}
+
+}  // namespace etank::experiments

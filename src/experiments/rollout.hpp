@@ -1,0 +1,88 @@
+#pragma once
+// Runs a policy in an environment for N episodes and keeps the books: per-episode records (return, energy
+// spent, tank, depletion, termination, passivity residual, task metrics) and, optionally, every step through
+// a sink. Reused by `etank evaluate`, task-energy estimation and the studies.
+//
+// Seeds: episode i resets the environment with episode_seed(seed, i) and the policy with
+// policy_seed(episode_seed(seed, i)), so episodes are independent of each other and of the episode count.
+// Step indices are 0-based: step k takes s_k to s_{k+1}; its time is t = (k + 1) · control_dt.
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "envs/env.hpp"
+#include "rl/policy.hpp"
+
+namespace etank::experiments {
+
+std::uint64_t episode_seed(std::uint64_t base_seed, int episode);
+std::uint64_t policy_seed(std::uint64_t episode_seed);
+
+struct EpisodeRecord {
+  int episode = 0;
+  std::uint64_t seed = 0;
+  int steps = 0;
+  double return_sum = 0.0;           // undiscounted return
+  double energy_spent_j = 0.0;       // ê_N
+  double tank_final_j = 0.0;         // e_N
+  bool depleted = false;             // the tank was depleted at some step
+  int depletion_step = -1;           // first step after which the tank was depleted, −1 if never
+  bool terminated = false;
+  bool truncated = false;
+  double max_passivity_residual_j = 0.0;  // max_k r_k (NaN if the environment does not measure it)
+  double max_mech_energy_j = 0.0;    // max_k E_k, reset state included
+  std::vector<double> metric_means;  // one per EnvSpec::metric_names, mean over the steps
+};
+
+// One agent step as the environment reported it; spans valid during the callback only.
+struct StepRecord {
+  int episode = 0;
+  int step = 0;
+  double t_s = 0.0;
+  double reward = 0.0;
+  const envs::StepInfo* info = nullptr;
+};
+
+class StepSink {
+ public:
+  virtual ~StepSink() = default;
+  virtual void on_step(const StepRecord& record) = 0;
+};
+
+struct RolloutOptions {
+  int episodes = 1;
+  std::uint64_t seed = 0;
+  std::string policy_name = "policy";  // for error messages
+  StepSink* step_sink = nullptr;       // optional, not owned
+  // Optional: called after each episode with its record and the episode total.
+  std::function<void(const EpisodeRecord& record, int episodes_total)> on_episode_done;
+};
+
+struct RolloutResult {
+  std::vector<std::string> metric_names;
+  std::vector<EpisodeRecord> episodes;
+};
+
+// Throws UserError when the policy's action size does not match the environment, or when the policy
+// produces a non-finite action (naming the episode, step and component).
+RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptions& options);
+
+struct RolloutSummary {
+  int episodes = 0;
+  double mean_return = 0.0;
+  double max_return = 0.0;
+  double min_return = 0.0;
+  double mean_steps = 0.0;
+  double task_energy_j = 0.0;        // e* estimate: max energy_spent over the episodes
+  double mean_energy_spent_j = 0.0;
+  int depletions = 0;
+  int terminations = 0;
+  int truncations = 0;
+  double max_passivity_residual_j = 0.0;
+  std::vector<double> metric_means;  // mean over episodes of the per-episode means
+};
+RolloutSummary summarize(const RolloutResult& result);  // result.episodes must not be empty
+
+}  // namespace etank::experiments
