@@ -1,0 +1,93 @@
+// eq:passivityEnvDisc in closed loop: with the tank on, random and energy-pumping policies under a force field
+// never produce a residual above the tolerance; with the tank off the pumping policy drives the energy up
+// without bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "envs/registry.hpp"
+#include "experiments/policy_factory.hpp"
+#include "test_support.hpp"
+#include "wrappers/force_field.hpp"
+
+namespace etank {
+namespace {
+
+constexpr double kToleranceJ = 1e-6;
+
+struct EpisodeEnergy {
+  double max_residual_j = -1e300;
+  int violations = 0;
+  double initial_mech_energy_j = 0.0;
+  double final_mech_energy_j = 0.0;
+  double max_mech_energy_j = -1e300;
+  double port_work_j = 0.0;  // Σ W_k
+};
+
+EpisodeEnergy run_episode(envs::Env& env, rl::Policy& policy, std::uint64_t seed) {
+  EpisodeEnergy result;
+  policy.reset(seed);
+  envs::ResetResult reset = env.reset(seed);
+  result.initial_mech_energy_j = reset.info.mech_energy_j;
+  std::span<const double> observation = reset.observation;
+  double action[1];
+  for (bool done = false; !done;) {
+    policy.act(observation, action);
+    const envs::StepResult step = env.step(action);
+    result.max_residual_j = std::max(result.max_residual_j, step.info.passivity_residual_j);
+    result.violations += step.info.passivity_residual_j > kToleranceJ;
+    result.port_work_j += step.info.port_work_j;
+    result.final_mech_energy_j = step.info.mech_energy_j;
+    result.max_mech_energy_j = std::max(result.max_mech_energy_j, step.info.mech_energy_j);
+    observation = step.observation;
+    done = step.terminated || step.truncated;
+  }
+  return result;
+}
+
+envs::EnvConfig config_for(const char* model, envs::TankMode mode, double e0) {
+  envs::EnvConfig config = testing_support::pendulum_config(mode, e0);
+  config.model_file = model;
+  config.force_field = wrappers::parse_force_field("rod:0,2,-1.5@50");
+  config.passivity_tolerance_j = kToleranceJ;
+  return config;
+}
+
+class PassivityWithTank : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PassivityWithTank, RandomAndPumpingPoliciesKeepTheResidualBelowTolerance) {
+  auto env = envs::make_env(config_for(GetParam(), envs::TankMode::inference, 2.0));
+  auto random = experiments::make_policy("random", env->spec(), 9);
+  testing_support::EnergyPumpingPolicy pumping;
+  for (rl::Policy* policy : {random.get(), static_cast<rl::Policy*>(&pumping)}) {
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      const EpisodeEnergy e = run_episode(*env, *policy, seed);
+      EXPECT_EQ(e.violations, 0) << GetParam() << " seed " << seed << ", max residual " << e.max_residual_j;
+      // Summed over the episode: E_N − E_0 <= e0 − e_N + ΣW <= e0 + ΣW (+ overshoot of the last interval).
+      EXPECT_LE(e.max_mech_energy_j, e.initial_mech_energy_j + 2.0 + std::abs(e.port_work_j) + 1.0);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank, ::testing::Values("pendulum.xml", "pendulum_lossless.xml"));
+
+TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
+  // Lossless model, no gate: nothing limits the energy the pumping policy injects.
+  testing_support::EnergyPumpingPolicy pumping;
+  auto off = envs::make_env(config_for("pendulum_lossless.xml", envs::TankMode::off, 2.0));
+  const EpisodeEnergy free = run_episode(*off, pumping, 0);
+  auto on = envs::make_env(config_for("pendulum_lossless.xml", envs::TankMode::inference, 2.0));
+  const EpisodeEnergy gated = run_episode(*on, pumping, 0);
+
+  const double bound_j = gated.initial_mech_energy_j + 2.0 + std::abs(gated.port_work_j);
+  RecordProperty("energy_gain_tank_off_j", ::testing::PrintToString(free.final_mech_energy_j - free.initial_mech_energy_j));
+  RecordProperty("max_energy_gain_tank_on_j", ::testing::PrintToString(gated.max_mech_energy_j - gated.initial_mech_energy_j));
+  RecordProperty("max_residual_tank_on_j", ::testing::PrintToString(gated.max_residual_j));
+  EXPECT_LE(gated.max_mech_energy_j, bound_j + 1.0);
+  // Pumping at 5 N·m for 10 s: hundreds of joules, far above what the tank would have allowed.
+  EXPECT_GT(free.final_mech_energy_j - free.initial_mech_energy_j, 50.0 * (bound_j - gated.initial_mech_energy_j));
+  EXPECT_GT(free.final_mech_energy_j, free.max_mech_energy_j - 1e-9);  // still rising at the end
+}
+
+}  // namespace
+}  // namespace etank
