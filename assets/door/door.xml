@@ -32,6 +32,9 @@
   <size nconmax="200" njmax="600"/>
 
   <default>
+    <!-- Stiff contacts (time constant 2.5 physics steps): soft-contact penetration stores energy that MuJoCo
+         counts in no E; stiffer contacts keep that (and so the passivity residual) small. -->
+    <geom solref="0.005 1"/>
     <default class="panda">
       <joint armature="0.1" damping="0.1"/>
       <geom type="capsule" contype="1" conaffinity="0" rgba="0.95 0.95 0.95 1" size="0.06"/>

@@ -7,6 +7,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "envs/door.hpp"
 #include "envs/pendulum.hpp"
 #include "io/error.hpp"
 #include "wrappers/extended_state.hpp"
@@ -29,7 +30,8 @@ struct RegisteredTask {
 const std::vector<RegisteredTask>& registered_tasks() {
   static const std::vector<RegisteredTask> tasks = {
       {"pendulum", kPendulumAsset, make_pendulum},
-      // {"door", kDoorAsset, make_door},   ← envs/door.{hpp,cpp} (issue 6)
+      {"door", kDoorAsset,
+       [](const std::filesystem::path& mjcf, const sim::PhysicsOptions& physics) { return make_door(mjcf, physics); }},
   };
   return tasks;
 }

@@ -7,13 +7,15 @@
 #include <system_error>
 #include <vector>
 
+#include "envs/door.hpp"
+#include "envs/door_expert.hpp"
 #include "io/error.hpp"
 #include "rl/scripted_policies.hpp"
 
 namespace etank::experiments {
 namespace {
 
-constexpr const char* kKnownPolicies = "zero, random, constant:V[,V...], sine:AMPLITUDE,FREQ_HZ";
+constexpr const char* kKnownPolicies = "zero, random, constant:V[,V...], sine:AMPLITUDE,FREQ_HZ, scripted:door";
 
 std::vector<double> parse_numbers(std::string_view policy, std::string_view list) {
   std::vector<double> values;
@@ -60,6 +62,14 @@ std::unique_ptr<rl::Policy> make_sine(std::string_view spec, std::string_view ar
   return std::make_unique<rl::SinePolicy>(env.action_size, values[0], values[1], env.control_dt_s);
 }
 
+// The Door's scripted expert (envs/door_expert.hpp); it reads the arm's kinematics from the Door model.
+std::unique_ptr<rl::Policy> make_door_expert(const envs::EnvSpec& env) {
+  if (env.name != "door") {
+    throw UserError(fmt::format("policy 'scripted:door' drives the door environment, not '{}'", env.name));
+  }
+  return std::make_unique<envs::DoorExpert>(sim::find_asset(envs::kDoorAsset));
+}
+
 }  // namespace
 
 std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSpec& env, std::uint64_t seed) {
@@ -74,6 +84,7 @@ std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSp
   if (kind == "sine" && has_args) return make_sine(spec, args, env);
   // More policy kinds go here, each one branch: "runs/<dir>" (trained SAC run, issue 4),
   // "torchscript:<file>" (issue 4), "scripted:door" (issue 6).
+  if (spec == "scripted:door") return make_door_expert(env);
   throw UserError(fmt::format("unknown policy '{}' (known: {})", spec, kKnownPolicies));
 }
 

@@ -27,6 +27,8 @@ add_library(etank_sim
   ${PROJECT_SOURCE_DIR}/src/wrappers/force_field.cpp
   ${PROJECT_SOURCE_DIR}/src/rl/scripted_policies.cpp)
 # Tasks added later list their files here, e.g. ${PROJECT_SOURCE_DIR}/src/envs/door.cpp (issue 6).
+target_sources(etank_sim PRIVATE joint_velocity_transducer.cpp ${PROJECT_SOURCE_DIR}/src/envs/door.cpp
+                                 ${PROJECT_SOURCE_DIR}/src/envs/door_expert.cpp)
 target_include_directories(etank_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(etank_sim PRIVATE ETANK_ASSET_DIR="${ETANK_ASSET_DIR}")
 target_link_libraries(etank_sim PUBLIC etank_tank etank_io mujoco::mujoco fmt::fmt PRIVATE etank_warnings)
