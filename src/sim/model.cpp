@@ -27,6 +27,7 @@ ModelPtr load_model(const std::filesystem::path& mjcf_path) {
     for (char& c : message) {
       if (c == '\n' || c == '\r') c = ' ';  // the CLI reports errors on one line
     }
+    while (!message.empty() && message.back() == ' ') message.pop_back();
     throw UserError(fmt::format("cannot load MJCF '{}': {}", mjcf_path.string(), message));
   }
   return ModelPtr(model);

@@ -25,6 +25,14 @@ double parse_number(std::string_view text, std::string_view field) {
   return value;
 }
 
+int resolve_body(const sim::MujocoEnv& physics, const std::string& body) {
+  try {
+    return physics.body_id(body);
+  } catch (const UserError& error) {
+    throw UserError(fmt::format("--force: {}", error.what()));
+  }
+}
+
 }  // namespace
 
 ForceFieldConfig parse_force_field(std::string_view text) {
@@ -58,9 +66,7 @@ std::string to_string(const ForceFieldConfig& config) {
 }
 
 ForceField::ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const ForceFieldConfig& config)
-    : EnvWrapper(std::move(inner)),
-      physics_(physics),
-      body_id_(physics.body_id(config.body)),
+    : EnvWrapper(std::move(inner)), physics_(physics), body_id_(resolve_body(physics, config.body)),
       start_step_(config.start_step) {
   if (body_id_ == 0) throw UserError("--force: the world body cannot be pushed; name a moving body");
   for (int axis = 0; axis < 3; ++axis) {
