@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(tank_bench tank_bench.cpp)
 target_link_libraries(tank_bench PRIVATE etank_tank benchmark::benchmark benchmark::benchmark_main etank_warnings)
+if(TARGET etank_sim)
+  add_executable(sim_bench sim_bench.cpp)
+  target_link_libraries(sim_bench PRIVATE etank_sim benchmark::benchmark benchmark::benchmark_main etank_warnings)
+endif()
