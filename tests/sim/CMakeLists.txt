@@ -6,3 +6,7 @@ etank_add_test(evaluate_cli_test
   SOURCES evaluate_cli_test.cpp
   LIBS etank_io)
 add_dependencies(evaluate_cli_test etank)
+# Replaces global operator new to count allocations: a binary of its own so no other test is affected.
+etank_add_test(sim_allocation_test
+  SOURCES step_allocation_test.cpp
+  LIBS etank_sim)

@@ -1,0 +1,46 @@
+// A step of the full Pendulum stack (task, tank, monitor, force field, time limit, Extended State) must not
+// allocate: it runs at the physics rate. Counts global operator new, so it is a binary of its own.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "envs/registry.hpp"
+#include "wrappers/force_field.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace etank {
+namespace {
+
+TEST(StepAllocation, ResetAndStepAllocateNothing) {
+  envs::EnvConfig config;
+  config.tank_mode = envs::TankMode::extended_state;
+  config.tank.initial_energy_j = 0.5;  // depletes on the way: both gate paths are exercised
+  config.force_field = wrappers::parse_force_field("rod:0,1,-1@10");
+  auto env = envs::make_env(config);
+  env->reset(0);
+  const long before = g_allocations.load();
+  bool depleted = false;
+  const double action[1] = {1.0};
+  for (int episode = 0; episode < 3; ++episode) {
+    env->reset(episode);
+    for (int k = 0; k < 500; ++k) depleted = env->step(action).info.tank_depleted || depleted;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(depleted);
+}
+
+}  // namespace
+}  // namespace etank
