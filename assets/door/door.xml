@@ -33,8 +33,9 @@
 
   <default>
     <!-- Stiff contacts (time constant 2.5 physics steps): soft-contact penetration stores energy that MuJoCo
-         counts in no E; stiffer contacts keep that (and so the passivity residual) small. -->
+         counts in no E; stiffer contacts and joint limits keep that (and so the passivity residual) small. -->
     <geom solref="0.005 1"/>
+    <joint solreflimit="0.005 1"/>
     <default class="panda">
       <joint armature="0.1" damping="0.1"/>
       <geom type="capsule" contype="1" conaffinity="0" rgba="0.95 0.95 0.95 1" size="0.06"/>
@@ -102,7 +103,7 @@
                       <site name="grip" pos="0 0 0.1034" size="0.005" rgba="1 0 0 1"/>
                       <body name="left_finger" pos="0 0 0.0584">
                         <inertial pos="0 0.01 0.025" mass="0.1" diaginertia="2.3e-5 2.0e-5 6e-6"/>
-                        <joint name="finger_left" class="panda_wrist" type="slide" axis="0 1 0" range="0 0.04" solreflimit="0.005 1"
+                        <joint name="finger_left" class="panda_wrist" type="slide" axis="0 1 0" range="0 0.04"
                                armature="0.01" damping="1"/>
                         <geom name="left_finger_geom" type="box" pos="0 0.012 0.025" size="0.01 0.006 0.025"/>
                         <geom name="left_pad" type="box" pos="0 0.0055 0.043" size="0.009 0.0005 0.008"
@@ -110,7 +111,7 @@
                       </body>
                       <body name="right_finger" pos="0 0 0.0584">
                         <inertial pos="0 -0.01 0.025" mass="0.1" diaginertia="2.3e-5 2.0e-5 6e-6"/>
-                        <joint name="finger_right" class="panda_wrist" type="slide" axis="0 -1 0" range="0 0.04" solreflimit="0.005 1"
+                        <joint name="finger_right" class="panda_wrist" type="slide" axis="0 -1 0" range="0 0.04"
                                armature="0.01" damping="1"/>
                         <geom name="right_finger_geom" type="box" pos="0 -0.012 0.025" size="0.01 0.006 0.025"/>
                         <geom name="right_pad" type="box" pos="0 -0.0055 0.043" size="0.009 0.0005 0.008"
