@@ -44,7 +44,8 @@ envs::EnvConfig to_env_config(const EnvOptions& options) {
   }
   if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
   if (!std::isfinite(options.passivity_tolerance_j) || options.passivity_tolerance_j < 0.0) {
-    throw UserError(fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
+    throw UserError(
+        fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
   }
   config.passivity_tolerance_j = options.passivity_tolerance_j;
   return config;

@@ -5,7 +5,6 @@
 // Values are checked when converted (to_env_config), so every mistake is one UserError line naming the flag.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 

@@ -1,9 +1,8 @@
 // `etank evaluate`: runs a policy in an environment for N episodes, with the tank in any of its modes, and
 // writes episodes.csv, summary.json (and steps.csv with --log-steps) into a directory that appears complete
 // or not at all.
-#include <unistd.h>
-
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -56,8 +55,9 @@ std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter() 
                  total);
       if (done == total) fmt::print("\n");
     } else {
-      fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.6f} J, tank {:.6f} J{}\n", done, total,
-                 e.return_sum, e.steps, e.energy_spent_j, e.tank_final_j, e.depleted ? ", depleted" : "");
+      fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.6f} J, tank {:.6f} J{}\n", done,
+                 total, e.return_sum, e.steps, e.energy_spent_j, e.tank_final_j,
+                 e.depleted ? ", depleted" : "");
     }
     std::fflush(stdout);
   };
@@ -97,11 +97,12 @@ void run_evaluate(const EvaluateOptions& o) {
   io::write_file_atomic(out.staging() / "summary.json", summary.dump(2) + "\n");
   out.commit();
 
-  fmt::print("{} episodes of '{}' on {} (tank {}): mean return {:.4f}, e* estimate {:.6f} J, {} depleted, "
-             "max passivity residual {:.3g} J → {}\n",
-             o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(),
-             summary["task_energy_estimate_j"].get<double>(), summary["depletions"].get<int>(),
-             experiments::summarize(result).max_passivity_residual_j, o.out);
+  fmt::print(
+      "{} episodes of '{}' on {} (tank {}): mean return {:.4f}, e* estimate {:.6f} J, {} depleted, "
+      "max passivity residual {:.3g} J → {}\n",
+      o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(),
+      summary["task_energy_estimate_j"].get<double>(), summary["depletions"].get<int>(),
+      experiments::summarize(result).max_passivity_residual_j, o.out);
 }
 
 }  // namespace

@@ -50,7 +50,8 @@ class PendulumEnv final : public sim::MujocoEnv {
   double reward(const mjData& data, std::span<const double> mean_torque_nm) const override {
     const double sin_beta = std::sin(data.qpos[hinge_qpos_]);
     const double tanh_rate = std::tanh(data.qvel[hinge_dof_]);
-    return 1.0 / (1.0 + std::abs(sin_beta - 1.0) + 0.1 * std::abs(tanh_rate) + 0.01 * std::abs(mean_torque_nm[0]));
+    return 1.0 /
+           (1.0 + std::abs(sin_beta - 1.0) + 0.1 * std::abs(tanh_rate) + 0.01 * std::abs(mean_torque_nm[0]));
   }
 
   void compute_metrics(const mjData& data, std::span<double> metrics) const override {
@@ -68,9 +69,10 @@ std::unique_ptr<sim::MujocoEnv> make_pendulum(const std::filesystem::path& mjcf_
   sim::ModelPtr model = sim::load_model(mjcf_path);
   const int hinge = sim::require_id(*model, mjOBJ_JOINT, "hinge");
   if (model->jnt_type[hinge] != mjJNT_HINGE || model->nu != 1 || model->actuator_trnid[0] != hinge) {
-    throw UserError(fmt::format("'{}' is not a pendulum model: it needs a hinge joint 'hinge' driven by "
-                                "exactly one actuator (found {} actuators)",
-                                mjcf_path.string(), model->nu));
+    throw UserError(
+        fmt::format("'{}' is not a pendulum model: it needs a hinge joint 'hinge' driven by "
+                    "exactly one actuator (found {} actuators)",
+                    mjcf_path.string(), model->nu));
   }
   const int qpos = model->jnt_qposadr[hinge];
   const int dof = model->jnt_dofadr[hinge];

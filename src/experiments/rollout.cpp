@@ -22,9 +22,10 @@ std::uint64_t splitmix64(std::uint64_t x) {
 void check_action(std::span<const double> action, const RolloutOptions& options, int episode, int step) {
   for (std::size_t i = 0; i < action.size(); ++i) {
     if (!std::isfinite(action[i])) {
-      throw UserError(fmt::format("policy '{}' produced a non-finite action at episode {}, step {}: "
-                                  "component {} is {}",
-                                  options.policy_name, episode, step, i, action[i]));
+      throw UserError(
+          fmt::format("policy '{}' produced a non-finite action at episode {}, step {}: "
+                      "component {} is {}",
+                      options.policy_name, episode, step, i, action[i]));
     }
   }
 }
@@ -140,7 +141,8 @@ RolloutSummary summarize(const RolloutResult& result) {
     summary.depletions += e.depleted;
     summary.terminations += e.terminated;
     summary.truncations += e.truncated;
-    if (std::isnan(e.max_passivity_residual_j) || e.max_passivity_residual_j > summary.max_passivity_residual_j) {
+    if (std::isnan(e.max_passivity_residual_j) ||
+        e.max_passivity_residual_j > summary.max_passivity_residual_j) {
       summary.max_passivity_residual_j = e.max_passivity_residual_j;
     }
     for (std::size_t m = 0; m < summary.metric_means.size(); ++m) {

@@ -24,16 +24,16 @@ struct EpisodeRecord {
   int episode = 0;
   std::uint64_t seed = 0;
   int steps = 0;
-  double return_sum = 0.0;           // undiscounted return
-  double energy_spent_j = 0.0;       // ê_N
-  double tank_final_j = 0.0;         // e_N
-  bool depleted = false;             // the tank was depleted at some step
-  int depletion_step = -1;           // first step after which the tank was depleted, −1 if never
+  double return_sum = 0.0;      // undiscounted return
+  double energy_spent_j = 0.0;  // ê_N
+  double tank_final_j = 0.0;    // e_N
+  bool depleted = false;        // the tank was depleted at some step
+  int depletion_step = -1;      // first step after which the tank was depleted, −1 if never
   bool terminated = false;
   bool truncated = false;
   double max_passivity_residual_j = 0.0;  // max_k r_k (NaN if the environment does not measure it)
-  double max_mech_energy_j = 0.0;    // max_k E_k, reset state included
-  std::vector<double> metric_means;  // one per EnvSpec::metric_names, mean over the steps
+  double max_mech_energy_j = 0.0;         // max_k E_k, reset state included
+  std::vector<double> metric_means;       // one per EnvSpec::metric_names, mean over the steps
 };
 
 // One agent step as the environment reported it; spans valid during the callback only.
@@ -75,7 +75,7 @@ struct RolloutSummary {
   double max_return = 0.0;
   double min_return = 0.0;
   double mean_steps = 0.0;
-  double task_energy_j = 0.0;        // e* estimate: max energy_spent over the episodes
+  double task_energy_j = 0.0;  // e* estimate: max energy_spent over the episodes
   double mean_energy_spent_j = 0.0;
   int depletions = 0;
   int terminations = 0;

@@ -7,20 +7,20 @@ namespace etank::experiments {
 namespace {
 
 std::vector<std::string> episode_columns(const RolloutResult& result) {
-  std::vector<std::string> columns = {"episode",        "seed",       "steps",     "return",
-                                      "energy_spent",   "tank_final", "depleted",  "depletion_step",
-                                      "terminated",     "truncated",  "max_passivity_residual",
-                                      "max_mech_energy"};
+  std::vector<std::string> columns = {
+      "episode",  "seed",           "steps",      "return",    "energy_spent",           "tank_final",
+      "depleted", "depletion_step", "terminated", "truncated", "max_passivity_residual", "max_mech_energy"};
   for (const std::string& metric : result.metric_names) columns.push_back("mean_" + metric);
   return columns;
 }
 
 std::vector<std::string> step_columns(const envs::EnvSpec& spec) {
-  std::vector<std::string> columns = {"episode", "step",      "t",         "reward",    "delta_e",
-                                      "tank",    "energy_spent", "mech_energy", "port_work",
-                                      "passivity_residual"};
+  std::vector<std::string> columns = {
+      "episode", "step",         "t",           "reward",    "delta_e",
+      "tank",    "energy_spent", "mech_energy", "port_work", "passivity_residual"};
   for (const char* prefix : {"q_", "qdot_", "tau_"}) {
-    for (std::size_t joint = 0; joint < spec.joint_count; ++joint) columns.push_back(prefix + std::to_string(joint));
+    for (std::size_t joint = 0; joint < spec.joint_count; ++joint)
+      columns.push_back(prefix + std::to_string(joint));
   }
   return columns;
 }
@@ -34,8 +34,8 @@ nlohmann::json finite_or_null(double value) {
 void write_episodes_csv(std::ostream& out, const RolloutResult& result) {
   io::CsvWriter csv(out, episode_columns(result));
   for (const EpisodeRecord& e : result.episodes) {
-    csv << e.episode << std::string_view(std::to_string(e.seed)) << e.steps << e.return_sum << e.energy_spent_j
-        << e.tank_final_j << e.depleted << e.depletion_step << e.terminated << e.truncated
+    csv << e.episode << std::string_view(std::to_string(e.seed)) << e.steps << e.return_sum
+        << e.energy_spent_j << e.tank_final_j << e.depleted << e.depletion_step << e.terminated << e.truncated
         << e.max_passivity_residual_j << e.max_mech_energy_j;
     for (double mean : e.metric_means) csv << mean;
     csv.end_row();

@@ -8,7 +8,6 @@
 //   summary.json  the arguments, episode count, returns, e* estimate, depletions, largest residual
 // Energies in J, torques in N·m (or N), angles in rad, time in s.
 #include <nlohmann/json.hpp>
-
 #include <ostream>
 #include <vector>
 

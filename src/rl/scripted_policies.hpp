@@ -48,7 +48,10 @@ class ConstantPolicy final : public Policy {
 class SinePolicy final : public Policy {
  public:
   SinePolicy(std::size_t action_size, double amplitude, double frequency_hz, double control_dt_s)
-      : action_size_(action_size), amplitude_(amplitude), frequency_hz_(frequency_hz), control_dt_s_(control_dt_s) {}
+      : action_size_(action_size),
+        amplitude_(amplitude),
+        frequency_hz_(frequency_hz),
+        control_dt_s_(control_dt_s) {}
   std::size_t action_size() const override { return action_size_; }
   void reset(std::uint64_t episode_seed) override;
   void act(std::span<const double> observation, std::span<double> action) override;

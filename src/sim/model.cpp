@@ -51,9 +51,10 @@ std::filesystem::path find_asset(const std::filesystem::path& relative_path) {
       relative_path.is_absolute() ? relative_path : asset_directory() / relative_path;
   std::error_code ignored;
   if (!std::filesystem::is_regular_file(path, ignored)) {
-    throw UserError(fmt::format("asset '{}' not found (looked for '{}'; set ETANK_ASSETS to the assets "
-                                "directory)",
-                                relative_path.string(), path.string()));
+    throw UserError(
+        fmt::format("asset '{}' not found (looked for '{}'; set ETANK_ASSETS to the assets "
+                    "directory)",
+                    relative_path.string(), path.string()));
   }
   return path;
 }
@@ -62,10 +63,16 @@ int require_id(const mjModel& model, mjtObj type, std::string_view name) {
   const std::string name_string(name);
   const int id = mj_name2id(&model, type, name_string.c_str());
   if (id >= 0) return id;
-  const char* kind = type == mjOBJ_BODY ? "body" : type == mjOBJ_JOINT ? "joint"
-                     : type == mjOBJ_ACTUATOR ? "actuator" : type == mjOBJ_SITE ? "site" : "object";
-  const int count = type == mjOBJ_BODY ? model.nbody : type == mjOBJ_JOINT ? model.njnt
-                    : type == mjOBJ_ACTUATOR ? model.nu : type == mjOBJ_SITE ? model.nsite : 0;
+  const char* kind = type == mjOBJ_BODY       ? "body"
+                     : type == mjOBJ_JOINT    ? "joint"
+                     : type == mjOBJ_ACTUATOR ? "actuator"
+                     : type == mjOBJ_SITE     ? "site"
+                                              : "object";
+  const int count = type == mjOBJ_BODY       ? model.nbody
+                    : type == mjOBJ_JOINT    ? model.njnt
+                    : type == mjOBJ_ACTUATOR ? model.nu
+                    : type == mjOBJ_SITE     ? model.nsite
+                                             : 0;
   std::string known;
   for (int i = 0; i < count; ++i) {
     const char* other = mj_id2name(&model, type, i);
@@ -73,8 +80,8 @@ int require_id(const mjModel& model, mjtObj type, std::string_view name) {
     known += known.empty() ? "" : ", ";
     known += other;
   }
-  throw UserError(fmt::format("the model has no {} named '{}' (known: {})", kind, name,
-                              known.empty() ? "none" : known));
+  throw UserError(
+      fmt::format("the model has no {} named '{}' (known: {})", kind, name, known.empty() ? "none" : known));
 }
 
 }  // namespace etank::sim

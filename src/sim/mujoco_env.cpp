@@ -17,9 +17,10 @@ int whole_substeps(const mjModel& model, double control_dt_s, const std::string&
   const double ratio = control_dt_s / physics_dt_s;
   const long rounded = std::lround(ratio);
   if (!(physics_dt_s > 0.0) || rounded < 1 || std::abs(ratio - static_cast<double>(rounded)) > 1e-9) {
-    throw UserError(fmt::format("environment '{}': control period {} s is not a whole number of physics "
-                                "timesteps ({} s)",
-                                name, control_dt_s, physics_dt_s));
+    throw UserError(
+        fmt::format("environment '{}': control period {} s is not a whole number of physics "
+                    "timesteps ({} s)",
+                    name, control_dt_s, physics_dt_s));
   }
   return static_cast<int>(rounded);
 }
@@ -63,7 +64,8 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
   body_com_start_.resize(3 * model_->nbody);
   body_quat_start_.resize(4 * model_->nbody);
   displacement_.resize(model_->nv);
-  for (auto* buffer : {&substep_dq_, &substep_tau_, &tau_sum_, &tau_mean_, &q_, &qdot_}) buffer->resize(joints);
+  for (auto* buffer : {&substep_dq_, &substep_tau_, &tau_sum_, &tau_mean_, &q_, &qdot_})
+    buffer->resize(joints);
   observation_.resize(spec_.observation_size);
   metrics_.resize(spec_.metric_names.size());
 }
@@ -72,21 +74,24 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
 void MujocoEnv::collect_accounted_joints() {
   for (int a = 0; a < model_->nu; ++a) {
     if (model_->actuator_trntype[a] != mjTRN_JOINT) {
-      throw UserError(fmt::format("actuator '{}' does not drive a joint directly; the tank accounts joint "
-                                  "torques, so only joint transmissions are supported",
-                                  actuator_name(*model_, a)));
+      throw UserError(
+          fmt::format("actuator '{}' does not drive a joint directly; the tank accounts joint "
+                      "torques, so only joint transmissions are supported",
+                      actuator_name(*model_, a)));
     }
     if (model_->actuator_dyntype[a] != mjDYN_NONE || model_->actuator_biastype[a] != mjBIAS_NONE) {
-      throw UserError(fmt::format("actuator '{}' has activation dynamics or a bias term, so zero control "
-                                  "would not mean zero torque (the tank gate needs that): use a motor",
-                                  actuator_name(*model_, a)));
+      throw UserError(
+          fmt::format("actuator '{}' has activation dynamics or a bias term, so zero control "
+                      "would not mean zero torque (the tank gate needs that): use a motor",
+                      actuator_name(*model_, a)));
     }
     const int joint = model_->actuator_trnid[2 * a];
     const int type = model_->jnt_type[joint];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
-      throw UserError(fmt::format("actuator '{}' drives a ball or free joint; only hinge and slide joints "
-                                  "are supported",
-                                  actuator_name(*model_, a)));
+      throw UserError(
+          fmt::format("actuator '{}' drives a ball or free joint; only hinge and slide joints "
+                      "are supported",
+                      actuator_name(*model_, a)));
     }
     const int dof = model_->jnt_dofadr[joint];
     if (std::find(accounted_dofs_.begin(), accounted_dofs_.end(), dof) == accounted_dofs_.end()) {
@@ -240,9 +245,10 @@ void MujocoEnv::check_action(std::span<const double> action) const {
 void MujocoEnv::check_simulation_healthy() const {
   for (int warning : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
     if (data_->warning[warning].number > 0) {
-      throw std::runtime_error(fmt::format("environment '{}': simulation diverged at t = {} s (MuJoCo "
-                                           "reset a non-finite state)",
-                                           spec_.name, data_->time));
+      throw std::runtime_error(
+          fmt::format("environment '{}': simulation diverged at t = {} s (MuJoCo "
+                      "reset a non-finite state)",
+                      spec_.name, data_->time));
     }
   }
 }

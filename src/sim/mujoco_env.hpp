@@ -51,8 +51,8 @@ struct TaskSpec {
 
 struct PhysicsOptions {
   tank::TankConfig tank;
-  bool gate_enabled = false;             // eq:tanksCheck on (inference, extended_*) or off (e* estimation)
-  double passivity_tolerance_j = 1e-6;   // a step with r_k above this counts as a violation
+  bool gate_enabled = false;            // eq:tanksCheck on (inference, extended_*) or off (e* estimation)
+  double passivity_tolerance_j = 1e-6;  // a step with r_k above this counts as a violation
 };
 
 using TransducerFactory = std::function<std::unique_ptr<Transducer>(const mjModel&)>;
@@ -113,18 +113,18 @@ class MujocoEnv : public envs::Env {
   tank::PassivityMonitor monitor_;
   std::mt19937_64 rng_{0};
 
-  std::vector<int> accounted_dofs_;        // dof index of each accounted joint
-  std::vector<int> accounted_qpos_;        // qpos index of each accounted joint
-  std::vector<int> wrenched_bodies_;       // bodies with a non-zero xfrc_applied (capacity nbody)
-  double storage_j_ = 0.0;                 // 𝓔_k = E_k + e_k at the start of the current step
+  std::vector<int> accounted_dofs_;   // dof index of each accounted joint
+  std::vector<int> accounted_qpos_;   // qpos index of each accounted joint
+  std::vector<int> wrenched_bodies_;  // bodies with a non-zero xfrc_applied (capacity nbody)
+  double storage_j_ = 0.0;            // 𝓔_k = E_k + e_k at the start of the current step
 
   // Per-step buffers, sized once: a step allocates nothing.
-  std::vector<double> qpos_start_;         // nq, at the substep start
-  std::vector<double> body_com_start_;     // 3·nbody
-  std::vector<double> body_quat_start_;    // 4·nbody
-  std::vector<double> displacement_;       // nv, over the substep
-  std::vector<double> substep_dq_;         // accounted joints
-  std::vector<double> substep_tau_;        // accounted joints [N·m or N]
+  std::vector<double> qpos_start_;       // nq, at the substep start
+  std::vector<double> body_com_start_;   // 3·nbody
+  std::vector<double> body_quat_start_;  // 4·nbody
+  std::vector<double> displacement_;     // nv, over the substep
+  std::vector<double> substep_dq_;       // accounted joints
+  std::vector<double> substep_tau_;      // accounted joints [N·m or N]
   std::vector<double> tau_sum_;
   std::vector<double> tau_mean_;
   std::vector<double> q_;

@@ -10,7 +10,8 @@ ExtendedTermination::ExtendedTermination(std::unique_ptr<envs::Env> inner) : Env
   const envs::EnvSpec& spec = inner_->spec();
   if (spec.reward_min < 0.0) {
     throw UserError(fmt::format(
-        "--tank extended_termination needs non-negative rewards, but environment '{}' has rewards down to {}: "
+        "--tank extended_termination needs non-negative rewards, but environment '{}' has rewards down to "
+        "{}: "
         "with a variable episode length the agent could raise its return by depleting the tank on purpose "
         "(paper Sec. IV, Extended Termination); use --tank extended_state instead",
         spec.name, spec.reward_min));

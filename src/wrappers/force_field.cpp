@@ -12,8 +12,8 @@ namespace etank::wrappers {
 namespace {
 
 [[noreturn]] void malformed(std::string_view text, std::string_view why) {
-  throw UserError(fmt::format("malformed --force '{}': {} (expected BODY:FX,FY,FZ[@STEP], forces in N)", text,
-                              why));
+  throw UserError(
+      fmt::format("malformed --force '{}': {} (expected BODY:FX,FY,FZ[@STEP], forces in N)", text, why));
 }
 
 double parse_number(std::string_view text, std::string_view field) {
@@ -53,7 +53,8 @@ ForceFieldConfig parse_force_field(std::string_view text) {
   }
   for (int axis = 0; axis < 3; ++axis) {
     const std::size_t comma = rest.find(',');
-    if ((axis < 2) != (comma != std::string_view::npos)) malformed(text, "need exactly three force components");
+    if ((axis < 2) != (comma != std::string_view::npos))
+      malformed(text, "need exactly three force components");
     config.force_n[axis] = parse_number(text, rest.substr(0, comma));
     rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
   }
@@ -65,8 +66,11 @@ std::string to_string(const ForceFieldConfig& config) {
                      config.start_step);
 }
 
-ForceField::ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const ForceFieldConfig& config)
-    : EnvWrapper(std::move(inner)), physics_(physics), body_id_(resolve_body(physics, config.body)),
+ForceField::ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics,
+                       const ForceFieldConfig& config)
+    : EnvWrapper(std::move(inner)),
+      physics_(physics),
+      body_id_(resolve_body(physics, config.body)),
       start_step_(config.start_step) {
   if (body_id_ == 0) throw UserError("--force: the world body cannot be pushed; name a moving body");
   for (int axis = 0; axis < 3; ++axis) {

@@ -102,8 +102,8 @@ TEST(EnergyAccounting, LosslessMechanicalEnergyChangeEqualsActuatorWork) {
     const double action[1] = {a};
     const envs::StepResult step = env->step(action);
     // With the exact rule Δe is the actuator work wᵀΔq, so ΔE = Δe up to the RK4 error.
-    largest_step_error = std::max(largest_step_error, std::abs(step.info.mech_energy_j - energy_before -
-                                                               step.info.delta_e_j));
+    largest_step_error =
+        std::max(largest_step_error, std::abs(step.info.mech_energy_j - energy_before - step.info.delta_e_j));
     total_work += step.info.delta_e_j;
     energy_before = step.info.mech_energy_j;
   }
@@ -171,7 +171,8 @@ TEST(EnergyAccounting, ExternalWrenchWorkEqualsTheEnergyItInjects) {
   for (int k = 0; k < 500; ++k) {
     env->set_external_wrench(rod, force_n, torque_nm);
     const envs::StepResult step = env->step(zero_action);
-    largest_error = std::max(largest_error, std::abs(step.info.mech_energy_j - energy_before - step.info.port_work_j));
+    largest_error =
+        std::max(largest_error, std::abs(step.info.mech_energy_j - energy_before - step.info.port_work_j));
     total_port_work += std::abs(step.info.port_work_j);
     energy_before = step.info.mech_energy_j;
   }

@@ -21,9 +21,10 @@ using testing_support::run_etank;
 class EvaluateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("etank_evaluate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
+    root_ =
+        fs::temp_directory_path() /
+        ("etank_evaluate_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+         "_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -44,16 +45,18 @@ class EvaluateCli : public ::testing::Test {
 
 TEST_F(EvaluateCli, WritesEpisodesStepsAndSummary) {
   const fs::path out = root_ / "run";
-  const auto result = run_etank("evaluate --env pendulum --policy random --episodes 2 --seed 3 --tank inference "
-                                "--tank-init 1.5 --force rod:0,1,0@20 --log-steps --out " + out.string());
+  const auto result = run_etank(
+      "evaluate --env pendulum --policy random --episodes 2 --seed 3 --tank inference "
+      "--tank-init 1.5 --force rod:0,1,0@20 --log-steps --out " +
+      out.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("episode 2/2"), std::string::npos) << result.output;  // plain lines: no TTY
 
   const io::CsvTable episodes = io::read_csv((out / "episodes.csv").string());
   ASSERT_EQ(episodes.rows.size(), 2u);
-  for (const char* column : {"episode", "seed", "steps", "return", "energy_spent", "tank_final", "depleted",
-                             "depletion_step", "terminated", "truncated", "max_passivity_residual",
-                             "mean_position_error"}) {
+  for (const char* column :
+       {"episode", "seed", "steps", "return", "energy_spent", "tank_final", "depleted", "depletion_step",
+        "terminated", "truncated", "max_passivity_residual", "mean_position_error"}) {
     EXPECT_NO_THROW(episodes.column(column)) << column;
   }
   EXPECT_EQ(episodes.rows[0][episodes.column("steps")], "500");
@@ -61,25 +64,26 @@ TEST_F(EvaluateCli, WritesEpisodesStepsAndSummary) {
 
   const io::CsvTable steps = io::read_csv((out / "steps.csv").string());
   EXPECT_EQ(steps.rows.size(), 1000u);
-  for (const char* column : {"episode", "step", "t", "reward", "delta_e", "tank", "energy_spent", "mech_energy",
-                             "port_work", "passivity_residual", "q_0", "qdot_0", "tau_0"}) {
+  for (const char* column : {"episode", "step", "t", "reward", "delta_e", "tank", "energy_spent",
+                             "mech_energy", "port_work", "passivity_residual", "q_0", "qdot_0", "tau_0"}) {
     EXPECT_NO_THROW(steps.column(column)) << column;
   }
-  EXPECT_EQ(steps.rows[19][steps.column("port_work")], "0");   // force field off before step 20
+  EXPECT_EQ(steps.rows[19][steps.column("port_work")], "0");  // force field off before step 20
   EXPECT_NE(steps.rows[20][steps.column("port_work")], "0");
 
   const std::string summary = read(out / "summary.json");
-  for (const char* key : {"\"arguments\"", "\"episodes\": 2", "\"mean_return\"", "\"max_return\"",
-                          "\"task_energy_estimate_j\"", "\"depletions\"", "\"max_passivity_residual_j\"",
-                          "\"policy\": \"random\""}) {
+  for (const char* key :
+       {"\"arguments\"", "\"episodes\": 2", "\"mean_return\"", "\"max_return\"", "\"task_energy_estimate_j\"",
+        "\"depletions\"", "\"max_passivity_residual_j\"", "\"policy\": \"random\""}) {
     EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
   }
   EXPECT_EQ(entries_in_root(), 1u) << "no staging directory left behind";
 }
 
 TEST_F(EvaluateCli, SameSeedGivesIdenticalFiles) {
-  const std::string args = "evaluate --policy random --episodes 2 --seed 11 --tank extended_termination "
-                           "--tank-init 0.8 --log-steps --out ";
+  const std::string args =
+      "evaluate --policy random --episodes 2 --seed 11 --tank extended_termination "
+      "--tank-init 0.8 --log-steps --out ";
   ASSERT_EQ(run_etank(args + (root_ / "a").string()).exit_code, 0);
   ASSERT_EQ(run_etank(args + (root_ / "b").string()).exit_code, 0);
   EXPECT_EQ(read(root_ / "a" / "episodes.csv"), read(root_ / "b" / "episodes.csv"));
@@ -96,7 +100,8 @@ TEST_F(EvaluateCli, ExistingResultsAreNotSilentlyOverwritten) {
   EXPECT_EQ(line_count(refused.output), 1u) << refused.output;
   EXPECT_NE(refused.output.find("--overwrite"), std::string::npos) << refused.output;
   EXPECT_EQ(read(out / "episodes.csv"), before);
-  const auto replaced = run_etank("evaluate --episodes 1 --policy constant:1 --overwrite --out " + out.string());
+  const auto replaced =
+      run_etank("evaluate --episodes 1 --policy constant:1 --overwrite --out " + out.string());
   ASSERT_EQ(replaced.exit_code, 0) << replaced.output;
   EXPECT_NE(read(out / "episodes.csv"), before);
 }
@@ -113,7 +118,7 @@ TEST_F(EvaluateCli, BadInputIsOneLineNonZeroExitAndNoOutput) {
   struct Case {
     std::string environment;  // prefix, e.g. ETANK_ASSETS=...
     std::string arguments;
-    std::string expected;     // a word the message must contain
+    std::string expected;  // a word the message must contain
   };
   const std::vector<Case> cases = {
       {"", "--env cartpole", "pendulum"},
@@ -131,7 +136,8 @@ TEST_F(EvaluateCli, BadInputIsOneLineNonZeroExitAndNoOutput) {
   };
   const fs::path out = root_ / "out";
   for (const Case& c : cases) {
-    const auto result = run_command(c.environment + ETANK_BINARY + " evaluate " + c.arguments + " --out " + out.string());
+    const auto result =
+        run_command(c.environment + ETANK_BINARY + " evaluate " + c.arguments + " --out " + out.string());
     EXPECT_EQ(result.exit_code, 2) << c.arguments << ": " << result.output;
     EXPECT_EQ(line_count(result.output), 1u) << c.arguments << ": " << result.output;
     EXPECT_EQ(result.output.rfind("etank: error: ", 0), 0u) << result.output;

@@ -1,6 +1,7 @@
 // MJCF loading and asset lookup: errors name the file and carry MuJoCo's own text.
-#include <gtest/gtest.h>
+#include "sim/model.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -9,7 +10,6 @@
 #include <string>
 
 #include "io/error.hpp"
-#include "sim/model.hpp"
 
 namespace etank {
 namespace {
@@ -17,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("etank_model_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("etank_model_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -53,7 +54,8 @@ TEST(Model, MissingFileNamesThePath) {
 TEST(Model, MalformedFileReportsMuJoCosErrorOnOneLine) {
   const fs::path dir = scratch_dir("malformed");
   const fs::path path = dir / "broken.xml";
-  std::ofstream(path) << "<mujoco><worldbody><body name='a'><geom type='sphere' size='0.1'/></worldbody></mujoco>";
+  std::ofstream(path)
+      << "<mujoco><worldbody><body name='a'><geom type='sphere' size='0.1'/></worldbody></mujoco>";
   const std::string message = load_error(path);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   EXPECT_GT(message.size(), path.string().size() + 25) << "MuJoCo's own text is missing: " << message;

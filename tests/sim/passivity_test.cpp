@@ -1,6 +1,6 @@
-// eq:passivityEnvDisc in closed loop: with the tank on, random and energy-pumping policies under a force field
-// never produce a residual above the tolerance; with the tank off the pumping policy drives the energy up
-// without bound.
+// eq:passivityEnvDisc in closed loop: with the tank on, random and energy-pumping policies under a force
+// field never produce a residual above the tolerance; with the tank off the pumping policy drives the energy
+// up without bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,7 +69,8 @@ TEST_P(PassivityWithTank, RandomAndPumpingPoliciesKeepTheResidualBelowTolerance)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank, ::testing::Values("pendulum.xml", "pendulum_lossless.xml"));
+INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank,
+                         ::testing::Values("pendulum.xml", "pendulum_lossless.xml"));
 
 TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   // Lossless model, no gate: nothing limits the energy the pumping policy injects.
@@ -80,12 +81,15 @@ TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   const EpisodeEnergy gated = run_episode(*on, pumping, 0);
 
   const double bound_j = gated.initial_mech_energy_j + 2.0 + std::abs(gated.port_work_j);
-  RecordProperty("energy_gain_tank_off_j", ::testing::PrintToString(free.final_mech_energy_j - free.initial_mech_energy_j));
-  RecordProperty("max_energy_gain_tank_on_j", ::testing::PrintToString(gated.max_mech_energy_j - gated.initial_mech_energy_j));
+  RecordProperty("energy_gain_tank_off_j",
+                 ::testing::PrintToString(free.final_mech_energy_j - free.initial_mech_energy_j));
+  RecordProperty("max_energy_gain_tank_on_j",
+                 ::testing::PrintToString(gated.max_mech_energy_j - gated.initial_mech_energy_j));
   RecordProperty("max_residual_tank_on_j", ::testing::PrintToString(gated.max_residual_j));
   EXPECT_LE(gated.max_mech_energy_j, bound_j + 1.0);
   // Pumping at 5 N·m for 10 s: hundreds of joules, far above what the tank would have allowed.
-  EXPECT_GT(free.final_mech_energy_j - free.initial_mech_energy_j, 50.0 * (bound_j - gated.initial_mech_energy_j));
+  EXPECT_GT(free.final_mech_energy_j - free.initial_mech_energy_j,
+            50.0 * (bound_j - gated.initial_mech_energy_j));
   EXPECT_GT(free.final_mech_energy_j, free.max_mech_energy_j - 1e-9);  // still rising at the end
 }
 

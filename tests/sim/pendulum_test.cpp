@@ -1,13 +1,14 @@
 // The Pendulum task: spec, observation, reward, reset distribution and the tank's reset to e0.
+#include "envs/pendulum.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "envs/pendulum.hpp"
-#include "io/error.hpp"
 #include "envs/registry.hpp"
+#include "io/error.hpp"
 #include "sim/model.hpp"
 #include "test_support.hpp"
 
@@ -53,8 +54,8 @@ TEST(Pendulum, ObservationRewardAndMetricFollowTheirDefinitions) {
     EXPECT_DOUBLE_EQ(step.observation[2], std::tanh(rate));
     // Motor with gear 5, no force limit: 0.7 of full scale is 3.5 N·m.
     EXPECT_NEAR(step.info.tau[0], 3.5, 1e-12);
-    const double expected = 1.0 / (1.0 + std::abs(std::sin(beta) - 1.0) + 0.1 * std::abs(std::tanh(rate)) +
-                                   0.01 * 3.5);
+    const double expected =
+        1.0 / (1.0 + std::abs(std::sin(beta) - 1.0) + 0.1 * std::abs(std::tanh(rate)) + 0.01 * 3.5);
     EXPECT_NEAR(step.reward, expected, 1e-12);
     EXPECT_GT(step.reward, 0.0);
     EXPECT_LE(step.reward, 1.0);
@@ -109,8 +110,9 @@ TEST(Pendulum, SameSeedSameTrajectory) {
 
 TEST(Pendulum, RefusesAModelThatIsNotAPendulum) {
   sim::PhysicsOptions options;
-  EXPECT_THROW(envs::make_pendulum(sim::find_asset("pendulum_lossless.xml").parent_path() / "nope.xml", options),
-               UserError);
+  EXPECT_THROW(
+      envs::make_pendulum(sim::find_asset("pendulum_lossless.xml").parent_path() / "nope.xml", options),
+      UserError);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 // The rollout runner and its files: determinism, per-episode books, policies by name, NaN actions.
+#include "experiments/rollout.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "envs/registry.hpp"
 #include "experiments/policy_factory.hpp"
-#include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
 #include "io/error.hpp"
 #include "test_support.hpp"
@@ -22,7 +23,8 @@ struct Files {
   std::string steps_csv;
 };
 
-Files rollout_files(const char* policy_spec, std::uint64_t seed, envs::TankMode mode = envs::TankMode::inference) {
+Files rollout_files(const char* policy_spec, std::uint64_t seed,
+                    envs::TankMode mode = envs::TankMode::inference) {
   auto env = envs::make_env(pendulum_config(mode, 1.0));
   auto policy = experiments::make_policy(policy_spec, env->spec(), seed);
   std::ostringstream steps;
@@ -128,9 +130,10 @@ TEST(Rollout, FilesHaveTheDocumentedColumns) {
             "episode,seed,steps,return,energy_spent,tank_final,depleted,depletion_step,terminated,truncated,"
             "max_passivity_residual,max_mech_energy,mean_position_error");
   const std::string steps_header = files.steps_csv.substr(0, files.steps_csv.find('\n'));
-  EXPECT_EQ(steps_header,
-            "episode,step,t,reward,delta_e,tank,energy_spent,mech_energy,port_work,passivity_residual,q_0,qdot_0,"
-            "tau_0");
+  EXPECT_EQ(
+      steps_header,
+      "episode,step,t,reward,delta_e,tank,energy_spent,mech_energy,port_work,passivity_residual,q_0,qdot_0,"
+      "tau_0");
 }
 
 TEST(PolicyFactory, BuildsTheScriptedPolicies) {

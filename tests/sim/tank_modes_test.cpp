@@ -153,8 +153,8 @@ TEST(ForceField, ParsesBodyForceAndStartStep) {
 }
 
 TEST(ForceField, MalformedSpecificationsAreUserErrors) {
-  for (const char* text : {"rod", "rod:1,2", "rod:1,2,3,4", ":1,2,3", "rod:1,x,3", "rod:1,2,3@", "rod:1,2,3@-1",
-                           "rod:1,2,3@2.5", "rod:nan,0,0", "rod:1,,3"}) {
+  for (const char* text : {"rod", "rod:1,2", "rod:1,2,3,4", ":1,2,3", "rod:1,x,3", "rod:1,2,3@",
+                           "rod:1,2,3@-1", "rod:1,2,3@2.5", "rod:nan,0,0", "rod:1,,3"}) {
     EXPECT_THROW(wrappers::parse_force_field(text), UserError) << text;
   }
 }
