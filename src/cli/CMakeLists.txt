@@ -5,9 +5,16 @@ set(ETANK_CLI_SOURCES
   tank_command.cpp
   bench_command.cpp
   reproduce_pendulum_command.cpp
+  task_energy_command.cpp
   evaluate_command.cpp
   env_options.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
                                  ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 target_link_libraries(etank PRIVATE etank_tank etank_io etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
+# `etank train` needs the libtorch learner.
+if(TARGET etank_rl)
+  target_sources(etank PRIVATE train_command.cpp)
+  target_link_libraries(etank PRIVATE etank_rl etank_config)
+  target_compile_definitions(etank PRIVATE ETANK_HAVE_RL)
+endif()

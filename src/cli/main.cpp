@@ -19,7 +19,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   etank::cli::add_tank_command(app);
   etank::cli::add_bench_command(app);
+  etank::cli::add_task_energy_command(app);
   etank::cli::add_evaluate_command(app);
+#ifdef ETANK_HAVE_RL
+  etank::cli::add_train_command(app);
+#endif
   auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments end to end");
   reproduce->require_subcommand(1);
   etank::cli::add_reproduce_pendulum_command(*reproduce);
