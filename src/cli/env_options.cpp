@@ -1,6 +1,7 @@
 #include "cli/env_options.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -11,18 +12,27 @@
 namespace etank::cli {
 
 void add_env_options(CLI::App& command, EnvOptions& options) {
-  command.add_option("--env", options.env, "Environment name (pendulum, ...)");
-  command.add_option("--tank", options.tank_mode,
-                     "Tank mode: off (measure only), inference (gate), extended_termination, extended_state");
-  command.add_option("--tank-init", options.tank_init_j, "Initial tank energy e0 [J]");
-  command.add_option("--tank-threshold", options.tank_threshold_j, "Depletion threshold ε [J]");
-  command.add_option("--tank-rule", options.tank_rule, "Tank update rule: no_refill (the paper) or exact");
+  command
+      .add_option("--env", options.env,
+                  fmt::format("Environment: {}", fmt::join(envs::known_env_names(), ", ")))
+      ->capture_default_str();
+  command
+      .add_option("--tank", options.tank_mode,
+                  "Tank mode: off (measure only), inference (gate), extended_termination, extended_state")
+      ->capture_default_str();
+  command.add_option("--tank-init", options.tank_init_j, "Initial tank energy e0 [J]")->capture_default_str();
+  command.add_option("--tank-threshold", options.tank_threshold_j, "Depletion threshold ε [J]")
+      ->capture_default_str();
+  command.add_option("--tank-rule", options.tank_rule, "Tank update rule: no_refill (the paper) or exact")
+      ->capture_default_str();
   command.add_option("--tank-max", options.tank_max_j, "Saturation of refills e_max [J] (exact rule only)");
   command.add_option("--force", options.force,
                      "Constant external force on a body, world frame [N], from agent step STEP on: "
                      "BODY:FX,FY,FZ[@STEP]");
-  command.add_option("--passivity-tol", options.passivity_tolerance_j,
-                     "Residual above which a step counts as a passivity violation [J]");
+  command
+      .add_option("--passivity-tol", options.passivity_tolerance_j,
+                  "Residual above which a step counts as a passivity violation [J]")
+      ->capture_default_str();
 }
 
 envs::EnvConfig to_env_config(const EnvOptions& options) {

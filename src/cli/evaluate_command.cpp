@@ -111,9 +111,12 @@ void add_evaluate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Run a policy for N episodes and log every joule");
   auto o = std::make_shared<EvaluateOptions>();
   add_env_options(*cmd, o->env);
-  cmd->add_option("--policy", o->policy, "zero | random | constant:V[,V...] | sine:AMPLITUDE,FREQ_HZ");
-  cmd->add_option("--episodes", o->episodes, "Number of episodes");
-  cmd->add_option("--seed", o->seed, "Base seed (episode i uses a seed derived from it)");
+  cmd->add_option("--policy", o->policy,
+                  "zero | random | constant:V[,V...] | sine:AMPLITUDE,FREQ_HZ (and trained/scripted kinds)")
+      ->capture_default_str();
+  cmd->add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Base seed (episode i uses a seed derived from it)")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Results directory (written atomically)")->required();
   cmd->add_flag("--log-steps", o->log_steps, "Also write steps.csv, one row per agent step");
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
