@@ -29,8 +29,16 @@ int main(int argc, char** argv) {
   etank::cli::add_reproduce_pendulum_command(*reproduce);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& request) {
+    return app.exit(request);
+  } catch (const CLI::CallForAllHelp& request) {
+    return app.exit(request);
+  } catch (const CLI::CallForVersion& request) {
+    return app.exit(request);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // CLI11's own report spans two lines (message + "Run with --help"); every etank error is one line.
+    std::fprintf(stderr, "etank: error: %s (see --help)\n", error.what());
+    return 2;
   } catch (const etank::UserError& error) {
     std::fprintf(stderr, "etank: error: %s\n", error.what());
     return 2;
