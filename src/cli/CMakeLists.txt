@@ -5,6 +5,7 @@ set(ETANK_CLI_SOURCES
   tank_command.cpp
   bench_command.cpp
   reproduce_pendulum_command.cpp
+  reproduce_door_command.cpp
   task_energy_command.cpp
   evaluate_command.cpp
   env_options.cpp)

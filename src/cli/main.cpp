@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments end to end");
   reproduce->require_subcommand(1);
   etank::cli::add_reproduce_pendulum_command(*reproduce);
+  etank::cli::add_reproduce_door_command(*reproduce);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& request) {

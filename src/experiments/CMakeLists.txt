@@ -11,5 +11,6 @@ target_link_libraries(etank_experiments PUBLIC etank_io fmt::fmt nlohmann_json::
 # Rollouts and policies by name (issue 3) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)
+  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)  # Fig. 5 (issue 6)
   target_link_libraries(etank_experiments PUBLIC etank_sim)
 endif()

@@ -1,0 +1,92 @@
+#pragma once
+// The paper's passivization-in-inference experiment on DoorOpening (Sec. V-A, Fig. 5):
+//   1. e* of the agent: the largest energy spent ê_N over `episodes` nominal episodes without the tank
+//      (held-out seeds, so the evaluation below is not the sample e* was measured on);
+//   2. four conditions over the same `episodes` evaluation seeds:
+//        phi_inf          φ∞|∞     nominal, no tank gate
+//        phi_estar        φ∞|e*    nominal, tank (inference mode) at e0 = e*·(1 + margin)
+//        phi_inf_field    φ∞|∞,δ   force field, no tank gate
+//        phi_estar_field  φ∞|e*,δ  force field, tank at e0
+//   3. DIR/fig5_energy.png (mean ê_k vs step with min–max bands), DIR/energy_curves.csv (the data behind it),
+//      DIR/<condition>/episodes.csv, DIR/summary.json and DIR/summary.md.
+//
+// The force field δ: a periodic vertical force on the hand, F(t) = A sin(2π f t) ẑ, held over each agent step
+// (so its work is accounted exactly per substep). A constant force only shifts the arm's equilibrium, after
+// which nothing moves and no more energy is spent; a periodic one keeps the agent fighting it, so without the
+// tank its energy use grows without bound — the situation of the paper's Fig. 5. The default amplitude
+// (20 N at 1 Hz) makes the tank at e* deplete in every perturbed episode (the paper's choice of magnitude).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "sim/mujoco_env.hpp"
+#include "wrappers/wrapper.hpp"
+
+namespace etank::experiments {
+
+struct PeriodicForce {
+  std::string body = "hand";
+  std::array<double, 3> direction = {0.0, 0.0, 1.0};  // unit vector, world frame
+  double amplitude_n = 20.0;
+  double frequency_hz = 1.0;
+};
+
+// F_k = A sin(2π f t_k) · direction at agent step k (t_k = k · control_dt), on the body's centre of mass.
+class PeriodicForceField final : public wrappers::EnvWrapper {
+ public:
+  // physics: the MujocoEnv at the bottom of inner. Throws UserError for an unknown body (listing the bodies)
+  // or a non-finite/negative amplitude or frequency.
+  PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const PeriodicForce& force);
+  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  envs::StepResult step(std::span<const double> action) override;
+
+ private:
+  sim::MujocoEnv& physics_;
+  int body_id_;
+  PeriodicForce force_;
+  int step_ = 0;
+};
+
+struct DoorStudyOptions {
+  std::filesystem::path out_dir;
+  int episodes = 100;                       // per condition, and for the e* estimate
+  std::string policy = "scripted:door";     // any policy by name (experiments/policy_factory.hpp)
+  PeriodicForce force;
+  double margin = 0.0;                      // e0 = e*·(1 + margin); the paper: 0
+  std::uint64_t seed = 0;                   // evaluation seeds from here; e* from seed + kEstimateSeedOffset
+  double passivity_tolerance_j = 0.01;      // residuals above count as violations in the summary
+  bool overwrite = false;
+};
+
+inline constexpr std::uint64_t kEstimateSeedOffset = 1'000'000;
+
+struct DoorConditionSummary {
+  std::string name;
+  bool tank = false;
+  bool field = false;
+  int episodes = 0;
+  int successes = 0;                // episodes in which the hinge exceeded 0.3 rad
+  double mean_max_hinge_rad = 0.0;
+  double mean_energy_spent_j = 0.0; // mean ê_N
+  double max_energy_spent_j = 0.0;
+  int depletions = 0;
+  double mean_depletion_step = -1.0;  // over the depleted episodes
+  double max_passivity_residual_j = 0.0;
+  long passivity_violations = 0;      // steps with r_k > tolerance
+  double mean_return = 0.0;
+};
+
+struct DoorStudyResult {
+  double task_energy_j = 0.0;     // e*
+  double initial_energy_j = 0.0;  // e0
+  std::array<DoorConditionSummary, 4> conditions;
+  double wall_s = 0.0;
+};
+
+// Runs the study and commits DIR atomically. Throws UserError for bad options (naming them), an unknown
+// policy, or an existing non-empty DIR without overwrite.
+DoorStudyResult run_door_study(const DoorStudyOptions& options);
+
+}  // namespace etank::experiments
