@@ -2,3 +2,9 @@ etank_add_test(cli_test
   SOURCES cli_test.cpp
   LIBS etank_io)
 add_dependencies(cli_test etank)
+if(TARGET etank_sim)
+  etank_add_test(task_energy_cli_test
+    SOURCES task_energy_cli_test.cpp
+    LIBS etank_io nlohmann_json::nlohmann_json)
+  add_dependencies(task_energy_cli_test etank)
+endif()
