@@ -172,6 +172,11 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
   validate(options);
   const auto started = std::chrono::steady_clock::now();
   io::StagedOutputDir out(options.out_dir, options.overwrite);  // refuse a used DIR before any work
+  {
+    // Fail fast on an unknown policy or force body, before minutes of rollouts.
+    const std::unique_ptr<envs::Env> probe = make_door_stack(true, 1.0, true, options);
+    make_policy(options.policy, probe->spec(), options.seed);
+  }
 
   // 1. e* from nominal episodes without the gate, on seeds the evaluation does not use.
   fmt::print("e*: {} nominal episodes of {} without the tank\n", options.episodes, options.policy);

@@ -1,0 +1,84 @@
+// `etank reproduce door` end to end on a tiny study, and its one-line errors without partial output.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "../cli/cli_runner.hpp"
+#include "io/csv.hpp"
+
+namespace etank {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::line_count;
+using testing_support::run_etank;
+
+class ReproduceDoorCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("etank_door_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string out(const char* name) const { return (root_ / name).string(); }
+
+  fs::path root_;
+};
+
+TEST_F(ReproduceDoorCli, WritesTheFigureSummaryAndEpisodesOfAllFourConditions) {
+  const auto result = run_etank("reproduce door --episodes 2 --out " + out("study"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const fs::path dir = root_ / "study";
+  EXPECT_GT(fs::file_size(dir / "fig5_energy.png"), 1000u);
+  std::ifstream json_file(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  const double task_energy_j = summary.at("task_energy_j");
+  EXPECT_GT(task_energy_j, 1.0);
+  ASSERT_EQ(summary.at("conditions").size(), 4u);
+  for (const auto& condition : summary.at("conditions")) {
+    const std::string name = condition.at("name");
+    EXPECT_EQ(condition.at("episodes"), 2) << name;
+    const io::CsvTable episodes = io::read_csv(dir / name / "episodes.csv");
+    EXPECT_EQ(episodes.rows.size(), 2u) << name;
+    episodes.column("mean_hinge_angle_rad");
+    episodes.column("mean_success");
+  }
+  const auto& tank_field = summary.at("conditions").at(3);
+  EXPECT_EQ(tank_field.at("name"), "phi_estar_field");
+  EXPECT_EQ(tank_field.at("depletions"), 2);
+  EXPECT_LE(double(tank_field.at("max_energy_spent_j")), task_energy_j + 0.5);
+  EXPECT_GT(double(summary.at("conditions").at(2).at("mean_energy_spent_j")), 2.0 * task_energy_j);
+  const io::CsvTable curves = io::read_csv(dir / "energy_curves.csv");
+  EXPECT_EQ(curves.rows.size(), 500u);
+  EXPECT_TRUE(fs::exists(dir / "summary.md"));
+}
+
+TEST_F(ReproduceDoorCli, BadArgumentsAreOneLineErrorsWithoutOutput) {
+  for (const std::string args : {"--episodes 0", "--force-magnitude -3", "--force-magnitude nan", "--margin -1",
+                                 "--policy nonsense", "--policy constant:2", "--force-body elbow"}) {
+    const auto result = run_etank("reproduce door " + args + " --out " + out("bad"));
+    EXPECT_EQ(result.exit_code, 2) << args << ": " << result.output;
+    EXPECT_EQ(line_count(result.output), 1u) << args << ": " << result.output;
+    EXPECT_NE(result.output.find("error"), std::string::npos) << args;
+    EXPECT_FALSE(fs::exists(root_ / "bad")) << args;
+  }
+}
+
+TEST_F(ReproduceDoorCli, RefusesAnExistingResultsDirectory) {
+  fs::create_directories(root_ / "used");
+  std::ofstream(root_ / "used" / "keep.txt") << "precious";
+  const auto result = run_etank("reproduce door --episodes 1 --out " + out("used"));
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_TRUE(fs::exists(root_ / "used" / "keep.txt"));
+}
+
+}  // namespace
+}  // namespace etank
