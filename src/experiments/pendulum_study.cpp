@@ -192,19 +192,27 @@ void train_agents(const StageContext& c, const std::string& agent, const std::st
   run_stage(c, "train " + agent, std::move(work));
 }
 
+// A job that runs an agent's trained policy in inference: `command` is task-energy or evaluate. Its output
+// directory is written atomically by the command, so an unfinished one is simply removed and redone.
+std::pair<Job, fs::path> inference_job(const StageContext& c, const std::string& command, const std::string& stage,
+                                       const std::string& agent, std::uint64_t seed, std::uint64_t seed_offset,
+                                       std::vector<std::string> extra_args) {
+  const fs::path dir = run_dir(c.options, stage, agent, seed);
+  std::error_code ignored;
+  if (!fs::exists(done_marker(dir))) fs::remove_all(dir, ignored);
+  std::vector<std::string> args{command, "--env", "pendulum", "--policy",
+                                run_dir(c.options, "train", agent, seed).string(), "--episodes",
+                                std::to_string(c.options.profile.inference_episodes), "--seed",
+                                std::to_string(seed_offset + seed), "--out", dir.string()};
+  args.insert(args.end(), extra_args.begin(), extra_args.end());
+  return {make_job(c, fmt::format("{} {} seed {}", command, agent, seed), args), dir};
+}
+
 void measure_task_energy(const StageContext& c, const std::string& agent) {
   std::vector<std::pair<Job, fs::path>> work;
   for (auto seed : c.options.seeds) {
-    const fs::path dir = run_dir(c.options, "task_energy", agent, seed);
-    std::error_code ignored;
-    if (!fs::exists(done_marker(dir))) fs::remove_all(dir, ignored);
-    work.emplace_back(
-        make_job(c, fmt::format("task-energy {} seed {}", agent, seed),
-                 {"task-energy", "--env", "pendulum", "--policy", run_dir(c.options, "train", agent, seed).string(),
-                  "--episodes", std::to_string(c.options.profile.inference_episodes), "--seed",
-                  std::to_string(1000 + seed), "--margin", fmt::format("{}", c.options.margin), "--out",
-                  dir.string()}),
-        dir);
+    work.push_back(inference_job(c, "task-energy", "task_energy", agent, seed, 1000,
+                                 {"--margin", fmt::format("{}", c.options.margin)}));
   }
   run_stage(c, "task energy " + agent, std::move(work));
 }
@@ -213,16 +221,8 @@ void evaluate_agents(const StageContext& c) {
   std::vector<std::pair<Job, fs::path>> work;
   for (const auto& agent : c.options.agents) {
     for (auto seed : c.options.seeds) {
-      const fs::path dir = run_dir(c.options, "eval", agent, seed);
-      std::error_code ignored;
-      if (!fs::exists(done_marker(dir))) fs::remove_all(dir, ignored);
       // Tank off: the inference curves show the energy each policy really spends (ê_k), unclipped.
-      work.emplace_back(
-          make_job(c, fmt::format("evaluate {} seed {}", agent, seed),
-                   {"evaluate", "--env", "pendulum", "--policy", run_dir(c.options, "train", agent, seed).string(),
-                    "--episodes", std::to_string(c.options.profile.inference_episodes), "--seed",
-                    std::to_string(2000 + seed), "--tank", "off", "--log-steps", "--out", dir.string()}),
-          dir);
+      work.push_back(inference_job(c, "evaluate", "eval", agent, seed, 2000, {"--tank", "off", "--log-steps"}));
     }
   }
   run_stage(c, "evaluate", std::move(work));
