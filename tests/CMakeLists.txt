@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
+find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
 # etank_add_test(NAME SOURCES... LIBS ...): one gtest binary, its tests discovered into CTest.

@@ -14,3 +14,8 @@ if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)  # Fig. 5 (issue 6)
   target_link_libraries(etank_experiments PUBLIC etank_sim)
 endif()
+# Trained SAC runs and TorchScript modules as policies (issue 4).
+if(TARGET etank_rl)
+  target_link_libraries(etank_experiments PUBLIC etank_rl)
+  target_compile_definitions(etank_experiments PRIVATE ETANK_HAVE_RL)
+endif()

@@ -11,6 +11,12 @@
 #include "envs/door_expert.hpp"
 #include "io/error.hpp"
 #include "rl/scripted_policies.hpp"
+#ifdef ETANK_HAVE_RL
+#include <filesystem>
+
+#include "rl/sac_policy.hpp"
+#include "rl/torchscript.hpp"
+#endif
 
 namespace etank::experiments {
 namespace {
@@ -82,6 +88,10 @@ std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSp
   if (kind == "random" && !has_args) return std::make_unique<rl::RandomPolicy>(env.action_size, seed);
   if (kind == "constant" && has_args) return make_constant(spec, args, env);
   if (kind == "sine" && has_args) return make_sine(spec, args, env);
+#ifdef ETANK_HAVE_RL
+  if (kind == "torchscript" && has_args) return rl::load_torchscript_policy(std::string(args), env);
+  if (rl::is_run_or_checkpoint(std::filesystem::path(spec))) return rl::load_run_policy(std::string(spec), env, seed);
+#endif
   // More policy kinds go here, each one branch: "runs/<dir>" (trained SAC run, issue 4),
   // "torchscript:<file>" (issue 4), "scripted:door" (issue 6).
   if (spec == "scripted:door") return make_door_expert(env);

@@ -10,7 +10,7 @@
 //   W ~ N(0, σ²) elementwise (drawn at episode start when collecting, at every gradient step in training),
 //   ε = z · W, u = μ + ε, a = tanh(u), and
 //   log π(a|s) = Σⱼ log N(uⱼ; μⱼ, sqrt(Σᵢ zᵢ² σᵢⱼ² + 1e-6)) − Σⱼ log(1 − aⱼ² + 1e-6).
-#include <cmath>
+#include <torch/types.h>
 
 namespace etank::rl {
 
@@ -21,21 +21,16 @@ inline constexpr double kLogStdMin = -20.0;        // plain Gaussian log σ clam
 inline constexpr double kLogStdMax = 2.0;
 inline constexpr double kHalfLog2Pi = 0.91893853320467274178;  // ½ log 2π
 
-// gSDE σ from its parameter x (scalar form; the tensor form lives in actor.cpp).
-inline double gsde_std(double x, bool use_expln) {
-  if (!use_expln) return std::exp(x);
-  return x <= 0.0 ? std::exp(x) : std::log1p(x) + 1.0;
-}
+// σ from gSDE's parameter x: exp(x), or with expln exp(x) for x <= 0 and log1p(x) + 1 above.
+torch::Tensor gsde_std_from(const torch::Tensor& log_std, bool use_expln);
 
-// dσ/dx of gsde_std.
-inline double gsde_std_derivative(double x, bool use_expln) {
-  if (!use_expln) return std::exp(x);
-  return x <= 0.0 ? std::exp(x) : 1.0 / (1.0 + x);
-}
+// −Σⱼ log(1 − aⱼ² + ε) per row: what the tanh squash adds to the Gaussian log-density.
+torch::Tensor squash_correction(const torch::Tensor& squashed_action);
 
-// −log(1 − tanh²(u) + ε): what the squash adds to a Gaussian log-density, for one action component.
-inline double squash_log_correction(double squashed_action) {
-  return -std::log(1.0 - squashed_action * squashed_action + kSquashEpsilon);
-}
+// Σⱼ log N(εⱼ; 0, sqrt(varⱼ)) per row with var = (z²)·(σ²) + 1e-6 (ε = u − μ).
+torch::Tensor gsde_log_prob(const torch::Tensor& noise, const torch::Tensor& features, const torch::Tensor& std);
+
+// Σⱼ log N(σⱼ ξⱼ; 0, σⱼ) per row = Σⱼ (−ξⱼ²/2 − log σⱼ − ½ log 2π).
+torch::Tensor diagonal_gaussian_log_prob(const torch::Tensor& unit_noise, const torch::Tensor& log_std);
 
 }  // namespace etank::rl

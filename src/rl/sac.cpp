@@ -1,7 +1,5 @@
 #include "rl/sac.hpp"
 
-#include <torch/torch.h>
-
 #include <ATen/CPUGeneratorImpl.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,12 +11,31 @@
 namespace etank::rl {
 namespace {
 
-torch::Tensor flat_zeros(std::int64_t count) { return torch::zeros({count}, torch::kFloat32); }
-
 std::string shape_text(const torch::Tensor& tensor) {
   std::vector<std::int64_t> sizes(tensor.sizes().begin(), tensor.sizes().end());
   return fmt::format("[{}]", fmt::join(sizes, ", "));
 }
+
+// Temporarily turns off gradients of a module's parameters (the critic during the actor loss).
+class FrozenParameters {
+ public:
+  explicit FrozenParameters(torch::nn::Module& module) : parameters_(module.parameters()) {
+    for (auto& p : parameters_) p.requires_grad_(false);
+  }
+  ~FrozenParameters() {
+    for (auto& p : parameters_) p.requires_grad_(true);
+  }
+  FrozenParameters(const FrozenParameters&) = delete;
+  FrozenParameters& operator=(const FrozenParameters&) = delete;
+
+ private:
+  std::vector<torch::Tensor> parameters_;
+};
+
+// torch::optim keys per-parameter state by the parameter's TensorImpl address, as text.
+std::string adam_key(const torch::Tensor& parameter) { return c10::guts::to_string(parameter.unsafeGetTensorImpl()); }
+
+using OptimizerEntry = std::pair<const char*, torch::optim::Adam*>;
 
 }  // namespace
 
@@ -29,156 +46,173 @@ std::vector<std::int64_t> critic_sizes(const SacSettings& settings) {
   return sizes;
 }
 
+void set_learning_rate(torch::optim::Adam& optimizer, double learning_rate) {
+  for (auto& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate);
+}
+
 SacLearner::SacLearner(SacSettings settings, std::uint64_t seed)
     : settings_(std::move(settings)),
       generator_(at::make_generator<at::CPUGeneratorImpl>(seed)),
-      actor_params_(flat_zeros(SquashedActor::parameter_count(settings_.actor))),
-      actor_grads_(torch::zeros_like(actor_params_)),
-      critic_params_(flat_zeros(2 * Mlp::parameter_count(critic_sizes(settings_)))),
-      critic_grads_(torch::zeros_like(critic_params_)),
-      target_params_(torch::zeros_like(critic_params_)),
-      target_grads_(torch::zeros_like(critic_params_)),
-      log_alpha_(torch::full({1}, std::log(settings_.initial_alpha), torch::kFloat32)),
-      log_alpha_grad_(torch::zeros({1}, torch::kFloat32)),
-      actor_(settings_.actor, actor_params_, actor_grads_, 2 * settings_.batch_size),
-      critic1_(critic_sizes(settings_), false, critic_params_, critic_grads_, 0, settings_.batch_size),
-      critic2_(critic_sizes(settings_), false, critic_params_, critic_grads_,
-               Mlp::parameter_count(critic_sizes(settings_)), settings_.batch_size),
-      target1_(critic_sizes(settings_), false, target_params_, target_grads_, 0, settings_.batch_size),
-      target2_(critic_sizes(settings_), false, target_params_, target_grads_,
-               Mlp::parameter_count(critic_sizes(settings_)), settings_.batch_size) {
-  actor_.initialise(generator_);
-  critic1_.initialise(generator_);
-  critic2_.initialise(generator_);
-  target_params_.copy_(critic_params_);
-  actor_adam_ = AdamState::like(actor_params_);
-  critic_adam_ = AdamState::like(critic_params_);
-  alpha_adam_ = AdamState::like(log_alpha_);
+      actor_(settings_.actor),
+      critic_(critic_sizes(settings_)),
+      critic_target_(critic_sizes(settings_)),
+      log_alpha_(torch::full({1}, std::log(settings_.initial_alpha)).set_requires_grad(true)) {
+  actor_->initialise(generator_);
+  critic_->initialise(generator_);
+  {
+    torch::NoGradGuard no_grad;
+    const auto online = critic_->parameters();
+    auto target = critic_target_->parameters();
+    for (std::size_t i = 0; i < online.size(); ++i) {
+      target[i].copy_(online[i]);
+      target[i].requires_grad_(false);
+    }
+  }
+  actor_optimizer_ = std::make_unique<torch::optim::Adam>(actor_->parameters(), torch::optim::AdamOptions(1e-3));
+  critic_optimizer_ = std::make_unique<torch::optim::Adam>(critic_->parameters(), torch::optim::AdamOptions(1e-3));
+  alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
+                                                          torch::optim::AdamOptions(1e-3));
   const std::int64_t batch = settings_.batch_size, obs = settings_.actor.observation_size,
                      act = settings_.actor.action_size;
   batch_.observations = torch::zeros({2 * batch, obs});
   batch_.actions = torch::zeros({batch, act});
   batch_.rewards = torch::zeros({batch, 1});
   batch_.continues = torch::ones({batch, 1});
-  replay_input_ = torch::zeros({batch, obs + act});
-  target_input_ = torch::zeros({batch, obs + act});
-  policy_input_ = torch::zeros({batch, obs + act});
-  noise_ = torch::zeros(actor_.noise_shape(2 * batch));
+  noise_ = torch::zeros(noise_shape());
 }
 
 double SacLearner::alpha() const { return std::exp(log_alpha_.item<double>()); }
 
-void SacLearner::copy_into_critic_input(torch::Tensor& input, const torch::Tensor& observations,
-                                        const torch::Tensor& actions) {
-  const std::int64_t obs = settings_.actor.observation_size;
-  input.narrow(1, 0, obs).copy_(observations);
-  input.narrow(1, obs, settings_.actor.action_size).copy_(actions);
-}
-
 UpdateStats SacLearner::update(double actor_lr, double critic_lr) {
-  noise_.normal_(0.0, 1.0, generator_);
+  {
+    torch::NoGradGuard no_grad;
+    noise_.normal_(0.0, 1.0, generator_);
+  }
   return update_with_noise(noise_, actor_lr, critic_lr);
 }
 
 UpdateStats SacLearner::update_with_noise(const torch::Tensor& unit_noise, double actor_lr, double critic_lr) {
-  torch::NoGradGuard no_autograd;
   const std::int64_t batch = settings_.batch_size;
   const torch::Tensor observations = batch_.observations.narrow(0, 0, batch);
   const torch::Tensor next_observations = batch_.observations.narrow(0, batch, batch);
+  const bool gsde = settings_.actor.gsde;
+  const torch::Tensor obs_noise = gsde ? unit_noise : unit_noise.narrow(0, 0, batch);
+  const torch::Tensor next_noise = gsde ? unit_noise : unit_noise.narrow(0, batch, batch);
+  set_learning_rate(*actor_optimizer_, actor_lr);
+  set_learning_rate(*alpha_optimizer_, actor_lr);
+  set_learning_rate(*critic_optimizer_, critic_lr);
 
-  // One actor forward on [s; s'] with the same noise: ã for the actor loss, a' for the target.
-  const SquashedActor::Sample sample = actor_.forward(batch_.observations, unit_noise);
-  const torch::Tensor policy_actions = sample.action.narrow(0, 0, batch);
-  const torch::Tensor log_prob = sample.log_prob.narrow(0, 0, batch);
-  const torch::Tensor next_log_prob = sample.log_prob.narrow(0, batch, batch).view({batch, 1});
+  // ã ~ π(·|s) with gradients (actor loss); a' ~ π(·|s') without (target), same exploration matrix.
+  const ActorImpl::Sample pi = actor_->sample(observations, obs_noise);
   UpdateStats stats;
   stats.alpha = alpha();
-  stats.entropy = -log_prob.mean().item<double>();
+  stats.entropy = -pi.log_prob.mean().item<double>();
 
-  // Entropy coefficient: dL_α/dlog α = −mean(log π + H̄).
-  log_alpha_grad_.fill_(-(log_prob.mean().item<double>() + settings_.target_entropy));
-  adam_step(log_alpha_, log_alpha_grad_, alpha_adam_, actor_lr);
+  // Entropy coefficient.
+  const torch::Tensor alpha_loss = -(log_alpha_ * (pi.log_prob.detach() + settings_.target_entropy)).mean();
+  alpha_optimizer_->zero_grad();
+  alpha_loss.backward();
+  alpha_optimizer_->step();
 
-  // Target: y = r + γ (1 − terminated) (min Q̄(s', a') − α log π(a'|s')).
-  copy_into_critic_input(target_input_, next_observations, sample.action.narrow(0, batch, batch));
-  const torch::Tensor next_q = torch::min(target1_.forward(target_input_), target2_.forward(target_input_));
-  const torch::Tensor target =
-      batch_.rewards + settings_.gamma * batch_.continues * (next_q - stats.alpha * next_log_prob);
+  // Target, no graph at all.
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    const ActorImpl::Sample next = actor_->sample(next_observations, next_noise);
+    const torch::Tensor next_q = std::get<0>(critic_target_->forward(next_observations, next.action).min(0));
+    target = batch_.rewards + settings_.gamma * batch_.continues * (next_q - stats.alpha * next.log_prob.view({batch, 1}));
+  }
 
-  // Critic step.
-  copy_into_critic_input(replay_input_, observations, batch_.actions);
-  const torch::Tensor error1 = critic1_.forward(replay_input_) - target;
-  const torch::Tensor error2 = critic2_.forward(replay_input_) - target;
-  stats.critic_loss = 0.5 * (error1.square().mean().item<double>() + error2.square().mean().item<double>());
-  critic_grads_.zero_();
-  critic1_.backward(error1 / static_cast<double>(batch), true, false);
-  critic2_.backward(error2 / static_cast<double>(batch), true, false);
-  adam_step(critic_params_, critic_grads_, critic_adam_, critic_lr);
+  // Critic step: both critics in one batched forward; the target broadcasts over them.
+  const torch::Tensor q = critic_->forward(observations, batch_.actions);
+  const torch::Tensor critic_loss = 0.5 * (q - target.unsqueeze(0)).square().mean({1, 2}).sum();
+  critic_optimizer_->zero_grad();
+  critic_loss.backward();
+  critic_optimizer_->step();
+  stats.critic_loss = critic_loss.item<double>();
 
-  // Actor step against the updated critics: only dQ/da is needed from them.
-  copy_into_critic_input(policy_input_, observations, policy_actions);
-  const torch::Tensor q1 = critic1_.forward(policy_input_);
-  const torch::Tensor q2 = critic2_.forward(policy_input_);
-  stats.actor_loss = (stats.alpha * log_prob - torch::min(q1, q2).view({batch})).mean().item<double>();
-  const torch::Tensor first_is_min = (q1 <= q2).to(torch::kFloat32);
-  const double scale = -1.0 / static_cast<double>(batch);
-  const std::int64_t obs = settings_.actor.observation_size, act = settings_.actor.action_size;
-  torch::Tensor grad_action = critic1_.backward(first_is_min * scale, false, true).narrow(1, obs, act).clone();
-  grad_action += critic2_.backward((1.0 - first_is_min) * scale, false, true).narrow(1, obs, act);
-  actor_grads_.zero_();
-  actor_.backward(grad_action, torch::full({batch}, stats.alpha / static_cast<double>(batch)));
-  adam_step(actor_params_, actor_grads_, actor_adam_, actor_lr);
+  // Actor step against the updated critics, whose parameters get no gradients here.
+  torch::Tensor actor_loss;
+  {
+    FrozenParameters frozen(*critic_);
+    const torch::Tensor q_pi = std::get<0>(critic_->forward(observations, pi.action).min(0)).view({batch});
+    actor_loss = (stats.alpha * pi.log_prob - q_pi).mean();
+    actor_optimizer_->zero_grad();
+    actor_loss.backward();
+  }
+  actor_optimizer_->step();
+  stats.actor_loss = actor_loss.item<double>();
 
   updates_ += 1;
-  if (updates_ % settings_.target_update_period == 0)
-    target_params_.mul_(1.0 - settings_.tau).add_(critic_params_, settings_.tau);
+  if (updates_ % settings_.target_update_period == 0) {
+    torch::NoGradGuard no_grad;
+    const auto online = critic_->parameters();
+    auto targets = critic_target_->parameters();
+    for (std::size_t i = 0; i < online.size(); ++i) targets[i].mul_(1.0 - settings_.tau).add_(online[i], settings_.tau);
+  }
   return stats;
 }
 
 std::map<std::string, torch::Tensor> SacLearner::state() const {
-  std::map<std::string, torch::Tensor> state{
-      {"actor", actor_params_},
-      {"critic", critic_params_},
-      {"critic_target", target_params_},
-      {"log_alpha", log_alpha_},
-      {"generator", generator_.get_state()},
-      {"counters", torch::tensor({updates_, actor_adam_.step, critic_adam_.step, alpha_adam_.step}, torch::kInt64)}};
-  for (const auto& [name, adam] : {std::pair{"actor", &actor_adam_}, std::pair{"critic", &critic_adam_},
-                                   std::pair{"alpha", &alpha_adam_}}) {
-    state[std::string(name) + ".adam_m"] = adam->exp_avg;
-    state[std::string(name) + ".adam_v"] = adam->exp_avg_sq;
+  std::map<std::string, torch::Tensor> state;
+  for (const auto& [module_name, module] :
+       {std::pair<std::string, const torch::nn::Module*>{"actor", actor_.get()}, {"critic", critic_.get()},
+        {"critic_target", critic_target_.get()}})
+    for (const auto& item : module->named_parameters()) state[module_name + "." + item.key()] = item.value().detach();
+  state["log_alpha"] = log_alpha_.detach();
+  state["generator"] = generator_.get_state();
+  state["updates"] = torch::tensor({updates_}, torch::kInt64);
+  for (const auto& [name, optimizer] : {OptimizerEntry{"actor_adam", actor_optimizer_.get()},
+                                        OptimizerEntry{"critic_adam", critic_optimizer_.get()},
+                                        OptimizerEntry{"alpha_adam", alpha_optimizer_.get()}}) {
+    const auto& params = optimizer->param_groups().at(0).params();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const auto found = optimizer->state().find(adam_key(params[i]));
+      if (found == optimizer->state().end()) continue;  // no step taken yet
+      const auto& adam = static_cast<const torch::optim::AdamParamState&>(*found->second);
+      const std::string prefix = fmt::format("{}.{}.", name, i);
+      state[prefix + "m"] = adam.exp_avg();
+      state[prefix + "v"] = adam.exp_avg_sq();
+      state[prefix + "step"] = torch::tensor({adam.step()}, torch::kInt64);
+    }
   }
   return state;
 }
 
 void SacLearner::load_state(const std::map<std::string, torch::Tensor>& state) {
-  auto copy = [&](const std::string& name, torch::Tensor& into) {
+  auto entry = [&](const std::string& name, const torch::Tensor& like) -> const torch::Tensor& {
     const auto found = state.find(name);
     if (found == state.end()) throw UserError(fmt::format("checkpoint: missing entry '{}'", name));
-    if (found->second.sizes() != into.sizes() || found->second.scalar_type() != into.scalar_type())
+    if (found->second.sizes() != like.sizes() || found->second.scalar_type() != like.scalar_type())
       throw UserError(fmt::format("checkpoint: entry '{}' has shape {} but this configuration needs {}", name,
-                                  shape_text(found->second), shape_text(into)));
-    into.copy_(found->second);
+                                  shape_text(found->second), shape_text(like)));
+    return found->second;
   };
-  torch::NoGradGuard no_autograd;
-  copy("actor", actor_params_);
-  copy("critic", critic_params_);
-  copy("critic_target", target_params_);
-  copy("log_alpha", log_alpha_);
-  for (const auto& [name, adam] : {std::pair{"actor", &actor_adam_}, std::pair{"critic", &critic_adam_},
-                                   std::pair{"alpha", &alpha_adam_}}) {
-    copy(std::string(name) + ".adam_m", adam->exp_avg);
-    copy(std::string(name) + ".adam_v", adam->exp_avg_sq);
-  }
-  torch::Tensor counters = torch::zeros({4}, torch::kInt64);
-  copy("counters", counters);
-  updates_ = counters[0].item<std::int64_t>();
-  actor_adam_.step = counters[1].item<std::int64_t>();
-  critic_adam_.step = counters[2].item<std::int64_t>();
-  alpha_adam_.step = counters[3].item<std::int64_t>();
+  torch::NoGradGuard no_grad;
+  for (const auto& [module_name, module] :
+       {std::pair<std::string, torch::nn::Module*>{"actor", actor_.get()}, {"critic", critic_.get()},
+        {"critic_target", critic_target_.get()}})
+    for (auto& item : module->named_parameters()) item.value().copy_(entry(module_name + "." + item.key(), item.value()));
+  log_alpha_.copy_(entry("log_alpha", log_alpha_));
+  updates_ = entry("updates", torch::zeros({1}, torch::kInt64)).item<std::int64_t>();
   const auto generator = state.find("generator");
   if (generator == state.end()) throw UserError("checkpoint: missing entry 'generator'");
   generator_.set_state(generator->second);
+  for (const auto& [name, optimizer] : {OptimizerEntry{"actor_adam", actor_optimizer_.get()},
+                                        OptimizerEntry{"critic_adam", critic_optimizer_.get()},
+                                        OptimizerEntry{"alpha_adam", alpha_optimizer_.get()}}) {
+    const auto& params = optimizer->param_groups().at(0).params();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const std::string prefix = fmt::format("{}.{}.", name, i);
+      if (!state.count(prefix + "step")) continue;  // saved before the first step
+      auto adam = std::make_unique<torch::optim::AdamParamState>();
+      adam->step(entry(prefix + "step", torch::zeros({1}, torch::kInt64)).item<std::int64_t>());
+      adam->exp_avg(entry(prefix + "m", params[i]).clone());
+      adam->exp_avg_sq(entry(prefix + "v", params[i]).clone());
+      optimizer->state()[adam_key(params[i])] = std::move(adam);
+    }
+  }
 }
 
 }  // namespace etank::rl

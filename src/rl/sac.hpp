@@ -9,18 +9,19 @@
 //   every target_update_period steps: Q̄ ← (1 − τ) Q̄ + τ Q
 //
 // Only `terminated` stops bootstrapping: a time-limit truncation keeps the (1 − terminated) = 1 factor.
-// Gradients are written out by hand (mlp.hpp, actor.hpp): no autograd graph, no critic weight gradients
-// in the actor loss, nothing at all for the target. sac_reference.hpp is the same maths with autograd.
-#include <torch/types.h>
+// Autograd computes the gradients; the learner only avoids work it does not need: the target is computed
+// under NoGradGuard, both critics run as one batched GEMM per layer (TwinCritic), and the critic's
+// parameters are frozen (requires_grad off) while the actor loss is back-propagated, so no critic weight
+// gradients are computed there. sac_reference.hpp is the same step as a plain libtorch loop.
+#include <torch/torch.h>
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "rl/actor.hpp"
-#include "rl/adam.hpp"
-#include "rl/mlp.hpp"
+#include "rl/networks.hpp"
 
 namespace etank::rl {
 
@@ -55,43 +56,45 @@ class SacLearner {
   SacLearner(SacSettings settings, std::uint64_t seed);
 
   SacBatch& batch() { return batch_; }
+  const SacBatch& batch() const { return batch_; }
   // One gradient step on batch(); draws the exploration noise from the learner's own generator.
   UpdateStats update(double actor_lr, double critic_lr);
-  // The same with given standard-normal noise of shape actor().noise_shape(2B) (for tests and references).
+  // The same with given standard-normal noise of shape noise_shape() (for tests and references): gSDE
+  // [F, A] (one W for s and s'), Gaussian [2B, A] (rows for s, then s').
   UpdateStats update_with_noise(const torch::Tensor& unit_noise, double actor_lr, double critic_lr);
+  std::vector<std::int64_t> noise_shape() const { return actor_->noise_shape(2 * settings_.batch_size); }
 
-  const SquashedActor& actor() const { return actor_; }
+  Actor& actor() { return actor_; }
+  const Actor& actor() const { return actor_; }
+  const TwinCritic& critic() const { return critic_; }
+  const TwinCritic& critic_target() const { return critic_target_; }
   const SacSettings& settings() const { return settings_; }
   double alpha() const;
+  const torch::Tensor& log_alpha() const { return log_alpha_; }
   std::int64_t updates() const { return updates_; }
 
-  // Flat parameter tensors (for the reference comparison, export and tests).
-  const torch::Tensor& actor_parameters() const { return actor_params_; }
-  const torch::Tensor& critic_parameters() const { return critic_params_; }
-  const torch::Tensor& target_parameters() const { return target_params_; }
-  const torch::Tensor& log_alpha() const { return log_alpha_; }
-
-  // Everything a checkpoint needs to continue training exactly: parameters, targets, optimiser moments,
-  // counters and the generator state. load_state throws UserError naming a missing or mis-shaped entry.
+  // Everything a checkpoint needs to continue training exactly: parameters, targets, Adam moments and
+  // steps, counters and the generator state. load_state throws UserError naming a missing or mis-shaped
+  // entry.
   std::map<std::string, torch::Tensor> state() const;
   void load_state(const std::map<std::string, torch::Tensor>& state);
 
  private:
-  void copy_into_critic_input(torch::Tensor& input, const torch::Tensor& observations, const torch::Tensor& actions);
-
   SacSettings settings_;
   at::Generator generator_;
-  torch::Tensor actor_params_, actor_grads_, critic_params_, critic_grads_, target_params_, target_grads_;
-  torch::Tensor log_alpha_, log_alpha_grad_;
-  SquashedActor actor_;
-  Mlp critic1_, critic2_, target1_, target2_;
-  AdamState actor_adam_, critic_adam_, alpha_adam_;
+  Actor actor_;
+  TwinCritic critic_, critic_target_;
+  torch::Tensor log_alpha_;
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
   SacBatch batch_;
-  torch::Tensor replay_input_, target_input_, policy_input_, noise_;
+  torch::Tensor noise_;
   std::int64_t updates_ = 0;
 };
 
 // The critic layer sizes {O + A, hidden..., 1}.
 std::vector<std::int64_t> critic_sizes(const SacSettings& settings);
+
+// Sets the learning rate of every parameter group.
+void set_learning_rate(torch::optim::Adam& optimizer, double learning_rate);
 
 }  // namespace etank::rl

@@ -1,5 +1,6 @@
-// SacLearner's hand-written gradients against autograd: from identical parameters, batch and noise, a few
-// gradient steps of SacLearner and of ReferenceSac (nn::Linear + autograd + optim::Adam) must agree.
+// SacLearner's shortcuts (both critics in one batched module, frozen critic parameters in the actor loss,
+// no graph for the target) must not change the maths: from identical parameters, batch and noise, a few
+// gradient steps of SacLearner and of ReferenceSac (a plain libtorch loop in SB3's style) must agree.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -49,16 +50,33 @@ void fill_batch(SacBatch& batch, std::uint64_t seed) {
   batch.continues[3] = 0.0f;  // one terminated transition
 }
 
-TEST_P(SacReferenceTest, HandWrittenGradientsMatchAutograd) {
+double max_difference(const std::vector<torch::Tensor>& a, const std::vector<torch::Tensor>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).abs().max().item<double>());
+  return worst;
+}
+
+double critic_difference(const SacLearner& learner, const ReferenceSac& reference, bool target) {
+  const TwinCritic& twin = target ? learner.critic_target() : learner.critic();
+  double worst = 0.0;
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t l = 0; l < twin->layers(); ++l) {
+      worst = std::max(worst, (twin->weight(l)[k] - reference.critic_weight(k, l, target)).abs().max().item<double>());
+      worst = std::max(worst, (twin->bias(l)[k][0] - reference.critic_bias(k, l, target)).abs().max().item<double>());
+    }
+  return worst;
+}
+
+TEST_P(SacReferenceTest, ShortcutsDoNotChangeTheMaths) {
   const Variant variant = GetParam();
   SacLearner learner(small_settings(variant), 42);
   ReferenceSac reference(learner);
-  ASSERT_TRUE(torch::equal(reference.actor_parameters(), learner.actor_parameters()));
-  ASSERT_TRUE(torch::equal(reference.critic_parameters(), learner.critic_parameters()));
+  ASSERT_EQ(max_difference(learner.actor()->parameters(), reference.actor()->parameters()), 0.0);
+  ASSERT_EQ(critic_difference(learner, reference, false), 0.0);
   auto noise_generator = at::make_generator<at::CPUGeneratorImpl>(7);
   for (int step = 0; step < 4; ++step) {
     fill_batch(learner.batch(), 100 + step);
-    const torch::Tensor noise = torch::randn(learner.actor().noise_shape(16), noise_generator);
+    const torch::Tensor noise = torch::randn(learner.noise_shape(), noise_generator);
     const UpdateStats ours = learner.update_with_noise(noise, 1e-3, 2e-3);
     const UpdateStats theirs = reference.update_with_noise(learner.batch(), noise, 1e-3, 2e-3);
     EXPECT_NEAR(ours.critic_loss, theirs.critic_loss, 1e-4 * (1 + std::abs(theirs.critic_loss))) << step;
@@ -66,14 +84,14 @@ TEST_P(SacReferenceTest, HandWrittenGradientsMatchAutograd) {
     EXPECT_NEAR(ours.alpha, theirs.alpha, 1e-6) << step;
     EXPECT_NEAR(ours.entropy, theirs.entropy, 1e-4 * (1 + std::abs(theirs.entropy))) << step;
     EXPECT_NEAR(learner.log_alpha().item<double>(), reference.log_alpha(), 1e-6) << step;
-    EXPECT_LT((learner.actor_parameters() - reference.actor_parameters()).abs().max().item<double>(), 2e-5) << step;
-    EXPECT_LT((learner.critic_parameters() - reference.critic_parameters()).abs().max().item<double>(), 2e-5) << step;
-    EXPECT_LT((learner.target_parameters() - reference.target_parameters()).abs().max().item<double>(), 2e-5) << step;
+    EXPECT_LT(max_difference(learner.actor()->parameters(), reference.actor()->parameters()), 2e-5) << step;
+    EXPECT_LT(critic_difference(learner, reference, false), 2e-5) << step;
+    EXPECT_LT(critic_difference(learner, reference, true), 2e-5) << step;
   }
   // The steps moved the parameters: the comparison is not between two untouched copies.
   SacLearner fresh(small_settings(variant), 42);
-  EXPECT_GT((learner.actor_parameters() - fresh.actor_parameters()).abs().max().item<double>(), 1e-4);
-  EXPECT_GT((learner.target_parameters() - fresh.target_parameters()).abs().max().item<double>(), 1e-5);
+  EXPECT_GT(max_difference(learner.actor()->parameters(), fresh.actor()->parameters()), 1e-4);
+  EXPECT_GT(max_difference(learner.critic_target()->parameters(), fresh.critic_target()->parameters()), 1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Distributions, SacReferenceTest,

@@ -1,0 +1,116 @@
+// SAC speed on the Pendulum sizes (3 observations, 1 action), batch 256, [256, 256] networks:
+//   SacUpdate        — etank's learner (autograd; batched twin critic, frozen critic in the actor loss)
+//   ReferenceUpdate  — the same maths as a plain libtorch loop (nn::Linear, autograd, optim::Adam)
+//   ActorLatency     — one stochastic gSDE action for one observation (the collection hot path)
+//   CollectionStep   — Pendulum step + action + replay insert, no update
+//   TrainingStep     — CollectionStep plus one gradient step: env steps/s when training 1 update per step
+// The argument is the number of OpenBLAS threads (torch's intra-op pool stays at 1, see rl/threads.hpp).
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include <random>
+
+#include "config/train_config.hpp"
+#include "rl/agent.hpp"
+#include "rl/replay_buffer.hpp"
+#include "rl/sac_reference.hpp"
+#include "rl/threads.hpp"
+#ifdef ETANK_BENCH_WITH_SIM
+#include "envs/registry.hpp"
+#endif
+
+namespace {
+
+using namespace etank;
+
+config::TrainConfig pendulum_config() {
+  config::TrainConfig c;  // defaults: batch 256, [256, 256], gSDE
+  c.sac.batch_size = 256;
+  c.sac.hidden_layers = {256, 256};
+  return c;
+}
+
+void fill_batch(rl::SacBatch& batch) {
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(3);
+  batch.observations.normal_(0.0, 1.0, generator);
+  batch.actions.uniform_(-1.0, 1.0, generator);
+  batch.rewards.uniform_(0.0, 1.0, generator);
+  batch.continues.fill_(1.0f);
+}
+
+void SacUpdate(benchmark::State& state) {
+  rl::set_math_threads(static_cast<int>(state.range(0)));
+  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
+  fill_batch(agent.learner().batch());
+  for (auto _ : state) benchmark::DoNotOptimize(agent.learner().update(1e-4, 1e-4));
+}
+BENCHMARK(SacUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void ReferenceUpdate(benchmark::State& state) {
+  rl::set_math_threads(static_cast<int>(state.range(0)));
+  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
+  fill_batch(agent.learner().batch());
+  rl::ReferenceSac reference(agent.learner());
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(5);
+  const auto shape = agent.learner().noise_shape();
+  for (auto _ : state) {
+    const torch::Tensor noise = torch::randn(shape, generator);
+    benchmark::DoNotOptimize(reference.update_with_noise(agent.learner().batch(), noise, 1e-4, 1e-4));
+  }
+}
+BENCHMARK(ReferenceUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void ActorLatency(benchmark::State& state) {
+  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
+  std::mt19937_64 rng(1);
+  agent.reset_exploration(rng);
+  std::vector<double> observation{0.1, -0.9, 0.2}, action(1);
+  for (auto _ : state) {
+    agent.act(observation, action, false, rng);
+    benchmark::DoNotOptimize(action.data());
+  }
+}
+BENCHMARK(ActorLatency)->Unit(benchmark::kMicrosecond);
+
+#ifdef ETANK_BENCH_WITH_SIM
+void run_steps(benchmark::State& state, bool with_update) {
+  rl::set_math_threads(static_cast<int>(state.range(0)));
+  const config::TrainConfig config = pendulum_config();
+  auto env = envs::make_env(envs::EnvConfig{});
+  rl::SacAgent agent(config, 3, 1, 0);
+  rl::ReplayBuffer buffer(100000, 3, 1);
+  std::mt19937_64 rng(2);
+  std::vector<double> observation(3), next(3), action(1);
+  auto reset = env->reset(0);
+  observation.assign(reset.observation.begin(), reset.observation.end());
+  agent.reset_exploration(rng);
+  rl::SacBatch& batch = agent.learner().batch();
+  const rl::BatchView view{batch.observations.data_ptr<float>(), batch.actions.data_ptr<float>(),
+                           batch.rewards.data_ptr<float>(), batch.continues.data_ptr<float>(), 256};
+  for (int i = 0; i < 512; ++i) buffer.add({observation, action, 0.5, observation, false, false});
+  for (auto _ : state) {
+    agent.act(observation, action, false, rng);
+    const auto result = env->step(action);
+    next.assign(result.observation.begin(), result.observation.end());
+    buffer.add({observation, action, result.reward, next, result.terminated, result.truncated});
+    agent.observations().update(next);
+    observation.swap(next);
+    if (result.terminated || result.truncated) {
+      reset = env->reset();
+      observation.assign(reset.observation.begin(), reset.observation.end());
+      agent.reset_exploration(rng);
+    }
+    if (with_update) {
+      buffer.sample(rng, view, agent.observations(), agent.rewards());
+      benchmark::DoNotOptimize(agent.learner().update(1e-4, 1e-4));
+    }
+  }
+  state.counters["env_steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+void CollectionStep(benchmark::State& state) { run_steps(state, false); }
+void TrainingStep(benchmark::State& state) { run_steps(state, true); }
+BENCHMARK(CollectionStep)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(TrainingStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+#endif
+
+}  // namespace

@@ -1,0 +1,60 @@
+#include "rl/sac_policy.hpp"
+
+#include <fmt/format.h>
+
+#include <random>
+
+#include "config/train_config.hpp"
+#include "io/error.hpp"
+#include "rl/agent.hpp"
+#include "rl/checkpoint.hpp"
+
+namespace etank::rl {
+namespace fs = std::filesystem;
+namespace {
+
+class SacPolicy final : public Policy {
+ public:
+  SacPolicy(std::unique_ptr<SacAgent> agent, std::uint64_t seed, bool deterministic)
+      : agent_(std::move(agent)), rng_(seed), deterministic_(deterministic) {}
+
+  std::size_t action_size() const override { return agent_->action_size(); }
+  void reset(std::uint64_t episode_seed) override {
+    rng_.seed(episode_seed);
+    if (!deterministic_) agent_->reset_exploration(rng_);
+  }
+  void act(std::span<const double> observation, std::span<double> action) override {
+    agent_->act(observation, action, deterministic_, rng_);
+  }
+
+ private:
+  std::unique_ptr<SacAgent> agent_;
+  std::mt19937_64 rng_;
+  bool deterministic_;
+};
+
+}  // namespace
+
+bool is_run_or_checkpoint(const fs::path& path) {
+  return fs::exists(path / "manifest.json") || (fs::exists(path / "config.yaml") && fs::is_directory(path / "checkpoints"));
+}
+
+std::unique_ptr<Policy> load_run_policy(const fs::path& path, const envs::EnvSpec& env, std::uint64_t seed,
+                                        bool deterministic) {
+  const bool checkpoint_dir = fs::exists(path / "manifest.json");
+  const fs::path run = checkpoint_dir ? path.parent_path().parent_path() : path;
+  const fs::path checkpoint = checkpoint_dir ? path : path / "checkpoints" / "latest";
+  if (!fs::exists(run / "config.yaml"))
+    throw UserError(fmt::format("policy {}: no config.yaml (not a training run directory)", path.string()));
+  const config::TrainConfig config = config::load_train_config((run / "config.yaml").string());
+  auto agent = std::make_unique<SacAgent>(config, env.observation_size, env.action_size, seed);
+  try {
+    load_checkpoint(checkpoint, *agent, nullptr);
+  } catch (const UserError& error) {
+    throw UserError(fmt::format("policy {} (for environment '{}', {} observations, {} actions): {}", path.string(),
+                                env.name, env.observation_size, env.action_size, error.what()));
+  }
+  return std::make_unique<SacPolicy>(std::move(agent), seed, deterministic);
+}
+
+}  // namespace etank::rl

@@ -1,0 +1,22 @@
+#pragma once
+// A trained SAC actor as a Policy: `--policy runs/NAME` (the run's latest checkpoint) or
+// `--policy runs/NAME/checkpoints/best` (a specific checkpoint). Deterministic by default (tanh of the
+// mean, as in inference); stochastic draws gSDE's matrix at every reset.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+
+#include "envs/env.hpp"
+#include "rl/policy.hpp"
+
+namespace etank::rl {
+
+// True when path looks like a run directory (config.yaml + checkpoints/) or a checkpoint directory.
+bool is_run_or_checkpoint(const std::filesystem::path& path);
+
+// Throws UserError when the directory is not a run/checkpoint, its config or checkpoint is unreadable or
+// corrupt, or its networks do not fit the environment's observation/action sizes.
+std::unique_ptr<Policy> load_run_policy(const std::filesystem::path& path, const envs::EnvSpec& env,
+                                        std::uint64_t seed, bool deterministic = true);
+
+}  // namespace etank::rl
