@@ -4,6 +4,8 @@ target_link_libraries(tank_bench PRIVATE etank_tank benchmark::benchmark benchma
 if(TARGET etank_sim)
   add_executable(sim_bench sim_bench.cpp)
   target_link_libraries(sim_bench PRIVATE etank_sim benchmark::benchmark benchmark::benchmark_main etank_warnings)
+  add_executable(door_bench door_bench.cpp)
+  target_link_libraries(door_bench PRIVATE etank_sim benchmark::benchmark benchmark::benchmark_main etank_warnings)
 endif()
 if(TARGET etank_rl)
   add_executable(rl_bench rl_bench.cpp)

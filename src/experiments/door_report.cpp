@@ -97,6 +97,16 @@ nlohmann::json summary(const DoorReportInput& input) {
           {"wall_s", input.result.wall_s}};
 }
 
+// The paper's notation uses '|', the markdown table separator.
+std::string markdown_cell(const std::string& text) {
+  std::string escaped;
+  for (char ch : text) {
+    if (ch == '|') escaped += '\\';
+    escaped += ch;
+  }
+  return escaped;
+}
+
 std::string summary_markdown(const DoorReportInput& input) {
   const DoorStudyOptions& o = input.options;
   std::string md = "# DoorOpening: passivization in inference (Fig. 5)\n\n";
@@ -111,7 +121,7 @@ std::string summary_markdown(const DoorReportInput& input) {
   md += "| condition | tank | field | success | mean ê_N [J] | max ê_N [J] | depletions | mean depletion step | "
         "max residual [J] | steps with r > tol |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const DoorConditionSummary& c : input.result.conditions) {
-    md += fmt::format("| {} | {} | {} | {}/{} | {:.3f} | {:.3f} | {} | {} | {:.2e} | {} |\n", paper_label(c),
+    md += fmt::format("| {} | {} | {} | {}/{} | {:.3f} | {:.3f} | {} | {} | {:.2e} | {} |\n", markdown_cell(paper_label(c)),
                       c.tank ? "e*" : "off", c.field ? "yes" : "no", c.successes, c.episodes, c.mean_energy_spent_j,
                       c.max_energy_spent_j, c.depletions,
                       c.mean_depletion_step < 0 ? std::string("—") : fmt::format("{:.1f}", c.mean_depletion_step),

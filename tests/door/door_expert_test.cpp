@@ -81,10 +81,10 @@ TEST(DoorExpert, TankAtTaskEnergyUnderTheForceFieldIsPassiveAndBoundsTheEnergy) 
     task_energy_j = std::max(task_energy_j, run_expert(seed, false, 1e6, 0.0).energy_spent_j);
   }
   ASSERT_GT(task_energy_j, 1.0);
-  // Soft contacts (penetration energy outside MuJoCo's E) release up to ≈ 0.6 J in the impact of the limp
-  // arm after depletion (measured over 5 episodes); 1 J bounds that and is still far below what a missing
-  // torque term in the books would leave (the gravity compensation alone pays ≈ 15 J of lifting).
-  constexpr double kImpactToleranceJ = 1.0;
+  // Soft contacts (penetration energy outside MuJoCo's E) release energy in the impacts of the limp arm after
+  // depletion: up to 1.23 J in one step over the 100 episodes of `etank reproduce door`. Nominal steps stay
+  // below 0.01 J. The sum over the episode (below) is the sharp check: storage never exceeds the port work.
+  constexpr double kImpactToleranceJ = 1.5;
   for (std::uint64_t seed : {0u, 1u}) {
     const EpisodeOutcome with_tank = run_expert(seed, true, task_energy_j, 20.0);
     EXPECT_TRUE(with_tank.depleted) << "seed " << seed << ": the field must be strong enough to deplete the tank";
