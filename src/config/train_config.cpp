@@ -219,6 +219,9 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
   }
   const std::string section = path.substr(0, dot);
   if (!root[section] || root[section].IsNull()) root[section] = YAML::Node(YAML::NodeType::Map);
+  if (!root[section].IsMap())  // yaml-cpp would throw BadSubscript assigning a key into a scalar or list
+    throw UserError(fmt::format("config {}: override '{}': section '{}' must be a mapping of key: value", source,
+                                assignment, section));
   root[section][path.substr(dot + 1)] = value;
 }
 
@@ -303,10 +306,14 @@ TrainConfig parse_train_config(const std::string& yaml_text, const std::string& 
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw UserError(fmt::format("config {}: the top level must be a mapping of sections", source));
-  for (const auto& assignment : overrides) apply_override(root, assignment, source);
   TrainConfig config;
-  Reader reader(root, source);
-  visit_fields(config, reader);
+  try {
+    for (const auto& assignment : overrides) apply_override(root, assignment, source);
+    Reader reader(root, source);
+    visit_fields(config, reader);
+  } catch (const YAML::Exception& error) {  // e.g. a key that is itself a list or mapping (found by fuzzing)
+    throw UserError(fmt::format("config {}: {}", source, error.msg));
+  }
   validate(config);
   return config;
 }
