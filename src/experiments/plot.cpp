@@ -69,7 +69,7 @@ std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, 
   std::string s = "set terminal pngcairo size 960,600 enhanced font 'DejaVu Sans,11'\n";
   s += "set output " + quoted(png.string()) + "\n";
   s += "set title " + quoted(spec.title) + "\nset xlabel " + quoted(spec.x_label) + "\nset ylabel " +
-       quoted(spec.y_label) + "\nset grid\nset key top left\n";
+       quoted(spec.y_label) + "\nset grid\nset key top left Left reverse samplen 2\n";
   if (spec.log_y) s += "set logscale y\n";
   s += "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {

@@ -4,3 +4,10 @@ etank_add_test(plot_test
 etank_add_test(jobs_test
   SOURCES jobs_test.cpp
   LIBS etank_experiments)
+if(TARGET etank_rl)
+  # The whole Pendulum study on the smoke profile (a few seconds of training per run).
+  etank_add_test(pendulum_study_test
+    SOURCES pendulum_study_test.cpp
+    LIBS etank_io nlohmann_json::nlohmann_json)
+  add_dependencies(pendulum_study_test etank)
+endif()
