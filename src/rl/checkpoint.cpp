@@ -4,6 +4,11 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <stdio.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -63,16 +68,21 @@ std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes
   }
 }
 
-// Renames `staging` into `destination`, keeping the previous checkpoint until the new one is in place.
+// Swaps `staging` in as `destination`. With an old checkpoint there, renameat2(RENAME_EXCHANGE) swaps the
+// two directories in one step: two renames (old aside, new in) would leave no `destination` at all if the
+// process were killed between them, and --resume would find no checkpoint. The old one, now at `staging`,
+// is removed afterwards (a kill before that leaves a stale staging directory the next save clears).
 void swap_in(const fs::path& staging, const fs::path& destination) {
-  const fs::path previous = destination.parent_path() / ("." + destination.filename().string() + ".previous");
   std::error_code error;
-  fs::remove_all(previous, error);
-  if (fs::exists(destination)) fs::rename(destination, previous, error);
-  if (error) throw UserError(fmt::format("checkpoint {}: cannot move the old one aside: {}", destination.string(), error.message()));
+  if (fs::exists(destination)) {
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, destination.c_str(), RENAME_EXCHANGE) != 0)
+      throw UserError(fmt::format("checkpoint {}: cannot swap the new one in: {}", destination.string(),
+                                  std::strerror(errno)));
+    fs::remove_all(staging, error);
+    return;
+  }
   fs::rename(staging, destination, error);
   if (error) throw UserError(fmt::format("checkpoint {}: cannot move the new one in: {}", destination.string(), error.message()));
-  fs::remove_all(previous, error);
 }
 
 }  // namespace
@@ -119,11 +129,19 @@ json load_checkpoint(const fs::path& directory, SacAgent& agent, ReplayBuffer* b
   } catch (const json::exception&) {
     throw UserError(fmt::format("checkpoint {}: manifest.json is corrupt", where));
   }
-  if (!manifest.is_object() || manifest.value("format", "") != kCheckpointFormat || !manifest.contains("files"))
+  // Types are checked before use: nlohmann's value()/get() throw json::type_error on a mismatch.
+  if (!manifest.is_object() || !manifest.contains("format") || manifest["format"] != kCheckpointFormat ||
+      !manifest.contains("files") || !manifest["files"].is_object())
     throw UserError(fmt::format("checkpoint {}: manifest.json is not an {} manifest", where, kCheckpointFormat));
 
   std::map<std::string, std::string> files;
   for (const auto& [name, entry] : manifest["files"].items()) {
+    // Only the checkpoint's own files: a name like "/dev/zero" or "../x" must not be opened.
+    if (name != "learner.pt" && name != "agent.json" && name != "buffer.bin")
+      throw UserError(fmt::format("checkpoint {}: manifest.json lists an unknown file '{}'", where, name));
+    if (!entry.is_object() || !entry.contains("bytes") || !entry["bytes"].is_number_unsigned() ||
+        !entry.contains("fnv1a64") || !entry["fnv1a64"].is_string())
+      throw UserError(fmt::format("checkpoint {}: manifest.json has a malformed entry for {}", where, name));
     if (name == "buffer.bin" && !buffer) continue;
     const std::string bytes = read_bytes(directory / name);
     const std::uint64_t expected_size = entry.value("bytes", std::uint64_t{0});
@@ -138,7 +156,11 @@ json load_checkpoint(const fs::path& directory, SacAgent& agent, ReplayBuffer* b
   for (const char* required : {"learner.pt", "agent.json"})
     if (!files.count(required)) throw UserError(fmt::format("checkpoint {}: the manifest lists no {}", where, required));
 
-  agent.learner().load_state(learner_state_from(files["learner.pt"], directory));
+  try {
+    agent.learner().load_state(learner_state_from(files["learner.pt"], directory));
+  } catch (const c10::Error&) {  // e.g. a generator state of the wrong type
+    throw UserError(fmt::format("checkpoint {}: learner.pt holds tensors this learner cannot take", where));
+  }
   try {
     const json agent_json = json::parse(files["agent.json"]);
     stats_from(agent_json.at("observations"), agent.observations().stats(), "observation");

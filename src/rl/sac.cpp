@@ -46,6 +46,12 @@ std::vector<std::int64_t> critic_sizes(const SacSettings& settings) {
   return sizes;
 }
 
+torch::Tensor soft_bellman_target(const torch::Tensor& rewards, const torch::Tensor& continues,
+                                  const torch::Tensor& next_q, const torch::Tensor& next_log_prob, double alpha,
+                                  double gamma) {
+  return rewards + gamma * continues * (next_q - alpha * next_log_prob);
+}
+
 void set_learning_rate(torch::optim::Adam& optimizer, double learning_rate) {
   for (auto& group : optimizer.param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate);
@@ -121,7 +127,8 @@ UpdateStats SacLearner::update_with_noise(const torch::Tensor& unit_noise, doubl
     torch::NoGradGuard no_grad;
     const ActorImpl::Sample next = actor_->sample(next_observations, next_noise);
     const torch::Tensor next_q = std::get<0>(critic_target_->forward(next_observations, next.action).min(0));
-    target = batch_.rewards + settings_.gamma * batch_.continues * (next_q - stats.alpha * next.log_prob.view({batch, 1}));
+    target = soft_bellman_target(batch_.rewards, batch_.continues, next_q, next.log_prob.view({batch, 1}), stats.alpha,
+                                 settings_.gamma);
   }
 
   // Critic step: both critics in one batched forward; the target broadcasts over them.

@@ -91,6 +91,11 @@ class SacLearner {
   std::int64_t updates_ = 0;
 };
 
+// y = r + γ · continues · (next_q − α · next_log_prob), all [B, 1]; continues = 1 − terminated.
+torch::Tensor soft_bellman_target(const torch::Tensor& rewards, const torch::Tensor& continues,
+                                  const torch::Tensor& next_q, const torch::Tensor& next_log_prob, double alpha,
+                                  double gamma);
+
 // The critic layer sizes {O + A, hidden..., 1}.
 std::vector<std::int64_t> critic_sizes(const SacSettings& settings);
 

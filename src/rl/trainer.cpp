@@ -151,7 +151,8 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
   state.explore_rng.seed(derive_seed(config.run.seed, 3));
   const fs::path checkpoints = options.run_dir / "checkpoints";
   std::vector<std::string> progress_rows;
-  if (options.resume) {
+  // A run killed before its first checkpoint has nothing to restore: resuming it starts it over.
+  if (options.resume && fs::exists(checkpoints / "latest")) {
     ReplayBuffer* restore_buffer = checkpoint_has_buffer(checkpoints / "latest") ? &buffer : nullptr;
     from_json(load_checkpoint(checkpoints / "latest", agent, restore_buffer), state);
     progress_rows = read_progress_rows(options.run_dir / "progress.csv", state.epoch);
