@@ -15,7 +15,9 @@ namespace etank::cli {
 struct EnvOptions {
   std::string env = "pendulum";
   std::string tank_mode = "off";
-  double tank_init_j = 1.0;
+  // Effectively unlimited unless given, so that `--tank off` (and a gate without a budget) never reports a
+  // depletion that did not matter; studies pass the task energy e* explicitly.
+  double tank_init_j = 1e12;
   double tank_threshold_j = 0.0;
   std::string tank_rule = "no_refill";
   std::optional<double> tank_max_j;
