@@ -16,7 +16,6 @@
 #include "cli/env_options.hpp"
 #include "config/train_config.hpp"
 #include "envs/registry.hpp"
-#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
 #include "rl/threads.hpp"
@@ -95,8 +94,6 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
     fs::create_directories(run_dir / "checkpoints", error);
     if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", o.out, error.message()));
   }
-  io::write_file_atomic(run_dir / "config.yaml", config::to_yaml(config));
-
   rl::set_math_threads(config.run.threads);
   rl::TrainOptions options;
   options.run_dir = run_dir;

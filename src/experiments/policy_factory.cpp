@@ -21,7 +21,9 @@
 namespace etank::experiments {
 namespace {
 
-constexpr const char* kKnownPolicies = "zero, random, constant:V[,V...], sine:AMPLITUDE,FREQ_HZ, scripted:door";
+constexpr const char* kKnownPolicies =
+    "zero, random, constant:V[,V...], sine:AMPLITUDE,FREQ_HZ, scripted:door, RUN_DIR (a training run), "
+    "torchscript:FILE.pt";
 
 std::vector<double> parse_numbers(std::string_view policy, std::string_view list) {
   std::vector<double> values;

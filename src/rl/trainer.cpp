@@ -158,6 +158,7 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
     progress_rows = read_progress_rows(options.run_dir / "progress.csv", state.epoch);
   }
   write_progress(options.run_dir / "progress.csv", progress_rows);
+  io::write_file_atomic(options.run_dir / "config.yaml", config::to_yaml(config));  // what this run really uses
 
   const std::int64_t total_steps = static_cast<std::int64_t>(schedule.epochs) * schedule.steps_per_epoch;
   auto learning_rate = [&](double initial) {

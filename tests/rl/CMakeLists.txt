@@ -14,3 +14,8 @@ if(TARGET etank_sim)
     LIBS etank_io etank_rl)
   add_dependencies(rl_train_cli_test etank)
 endif()
+if(TARGET etank_sim)
+  etank_add_test(rl_learning_test
+    SOURCES learning_test.cpp
+    LIBS etank_rl etank_sim)
+endif()
