@@ -14,7 +14,7 @@ namespace {
 
 struct ReproduceOptions {
   std::string profile = "quick";
-  std::string seeds = "0,7,11,17,29";
+  std::string seeds;  // default: the profile's (paper: 0,7,11,17,29)
   std::string agents;
   std::string config;
   std::string out;
@@ -30,7 +30,7 @@ std::filesystem::path default_config(const std::string& name) {
 void run(const ReproduceOptions& o) {
   experiments::PendulumStudyOptions options;
   options.profile = experiments::pendulum_profile(o.profile);
-  options.seeds = experiments::parse_seed_list(o.seeds);
+  options.seeds = experiments::parse_seed_list(o.seeds.empty() ? options.profile.default_seeds : o.seeds);
   options.agents = experiments::parse_agent_list(o.agents);
   options.config_path = o.config.empty() ? default_config("pendulum.yaml") : std::filesystem::path(o.config);
   options.out_dir = o.out;
@@ -47,7 +47,7 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
   auto* cmd = reproduce.add_subcommand("pendulum", "Fig. 6: train φ∞ and φ_e0, measure e*, compare in inference");
   auto o = std::make_shared<ReproduceOptions>();
   cmd->add_option("--profile", o->profile, "quick (minutes, the README's main job), paper (Table I) or smoke");
-  cmd->add_option("--seeds", o->seeds, "Comma-separated seeds (the paper: 0,7,11,17,29)");
+  cmd->add_option("--seeds", o->seeds, "Comma-separated seeds (default: paper 0,7,11,17,29; quick 0,7,11; smoke 0,1)");
   cmd->add_option("--agents", o->agents, "Extra agents: phi_e0_state adds the Extended State variant");
   cmd->add_option("--config", o->config, "Training config (default: configs/pendulum.yaml)");
   cmd->add_option("--out", o->out, "Study directory (re-running resumes it)")->required();

@@ -24,15 +24,25 @@ using nlohmann::json;
 StudyProfile pendulum_profile(const std::string& name) {
   // quick: the README's main job — minutes on 2 cores, enough training for the energy effect to show.
   // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
-  if (name == "paper") return {"paper", {}, 100};
+  if (name == "paper") return {"paper", {}, 100, "0,7,11,17,29"};
   if (name == "quick") {
-    return {"quick", {"schedule.epochs=12"}, 30};
+    // Table I needs ~200 epochs; quick keeps SAC + gSDE + the tank and trades only speed: narrower
+    // networks, one update per env step, faster soft updates, more initial exploration (the settings
+    // tests/rl/learning_test.cpp shows to swing the Pendulum up within 15 000 steps).
+    return {"quick",
+            {"sac.hidden_layers=[64,64]", "sac.batch_size=128", "sac.lr_schedule=constant", "sac.actor_lr=0.001",
+             "sac.critic_lr=0.001", "sac.tau=0.01", "sac.target_update_period=1", "schedule.epochs=10",
+             "schedule.steps_before_training=1000", "schedule.gradient_steps=2500", "normalization.rewards=false",
+             "exploration.action_noise_std=0", "exploration.log_std_init=-1", "run.checkpoint_every_epochs=2"},
+            30,
+            "0,7,11"};
   }
   if (name == "smoke") {
     return {"smoke",
             {"schedule.epochs=2", "schedule.steps_per_epoch=500", "schedule.steps_before_training=250",
              "schedule.gradient_steps=20", "sac.batch_size=32", "sac.buffer_capacity=5000"},
-            3};
+            3,
+            "0,1"};
   }
   throw UserError("unknown study profile '" + name + "' (known: quick, paper, smoke)");
 }

@@ -19,6 +19,7 @@ struct StudyProfile {
   std::string name;                      // quick | paper | smoke
   std::vector<std::string> overrides;    // `--set` overrides applied on top of the config file
   int inference_episodes = 100;          // episodes for e* and for the inference curves (paper: 100)
+  std::string default_seeds;             // used when --seeds is not given
 };
 
 // Throws UserError for an unknown name, listing the known profiles.
