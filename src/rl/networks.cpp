@@ -109,7 +109,8 @@ void TwinCriticImpl::initialise(at::Generator& generator) {
 
 torch::Tensor TwinCriticImpl::forward(const torch::Tensor& observations, const torch::Tensor& actions) {
   const torch::Tensor input = torch::cat({observations, actions}, 1);
-  torch::Tensor x = input.unsqueeze(0).expand({2, input.size(0), input.size(1)});
+  // A real copy, not a stride-0 view: CPU bmm takes its BLAS path only for dense batches.
+  torch::Tensor x = input.unsqueeze(0).expand({2, input.size(0), input.size(1)}).contiguous();
   for (std::size_t l = 0; l < weights_.size(); ++l) {
     x = torch::baddbmm(biases_[l], x, weights_[l]);
     if (l + 1 < weights_.size()) x = torch::relu(x);
