@@ -41,7 +41,7 @@ normalization:
   reward_clip: 10
 run:
   seed: 0
-  threads: 1
+  threads: 0                   # OpenBLAS threads (0: OPENBLAS_NUM_THREADS, else all cores)
   checkpoint_every_epochs: 10
   buffer_checkpoint: true
   eval_episodes: 0

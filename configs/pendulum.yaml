@@ -41,7 +41,7 @@ normalization:                 # authors' script: observation + reward normalisa
   reward_clip: 10
 run:
   seed: 0                      # the authors used 0, 7, 11, 17, 29
-  threads: 1
+  threads: 0                   # OpenBLAS threads (0: OPENBLAS_NUM_THREADS, else all cores)
   checkpoint_every_epochs: 1
   buffer_checkpoint: true
   eval_episodes: 0

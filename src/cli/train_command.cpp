@@ -80,7 +80,8 @@ envs::EnvConfig env_config_for(const config::TrainConfig& c, const EnvOptions& f
 void run_train(const TrainCommandOptions& o, CLI::App* command) {
   if (!o.resume.empty() && !o.out.empty() && fs::path(o.out) != fs::path(o.resume))
     throw UserError("--out and --resume name different directories; --resume continues in place");
-  if (o.threads && (*o.threads < 1 || *o.threads > 256)) throw UserError(fmt::format("--threads {} must be in [1, 256]", *o.threads));
+  if (o.threads && (*o.threads < 0 || *o.threads > 256))
+    throw UserError(fmt::format("--threads {} must be in [0, 256] (0: as OPENBLAS_NUM_THREADS)", *o.threads));
   const config::TrainConfig config = resolve_config(o, command);
   const envs::EnvConfig env_config = env_config_for(config, o.env);
   envs::make_env(env_config);  // refuse a bad environment before anything is written

@@ -290,7 +290,7 @@ void validate(const TrainConfig& c) {
   require_positive("normalization.observation_clip", c.normalization.observation_clip);
   require_positive("normalization.reward_clip", c.normalization.reward_clip);
 
-  require_at_least("run.threads", c.run.threads, 1);
+  require_at_least("run.threads", c.run.threads, 0);
   if (c.run.threads > 256) range_error("run.threads", std::to_string(c.run.threads), "must be <= 256");
   require_at_least("run.checkpoint_every_epochs", c.run.checkpoint_every_epochs, 1);
   require_at_least("run.eval_episodes", c.run.eval_episodes, 0);

@@ -65,7 +65,7 @@ struct NormalizationSection {
 
 struct RunSection {
   std::uint64_t seed = 0;
-  int threads = 1;                     // torch intra-op threads (OpenBLAS keeps its own pool)
+  int threads = 0;                     // OpenBLAS threads; 0 = as OPENBLAS_NUM_THREADS / all cores (torch pool: 1)
   int checkpoint_every_epochs = 1;
   bool buffer_checkpoint = true;       // save the replay buffer with the latest checkpoint
   int eval_episodes = 0;               // deterministic episodes after each epoch (0: best = training return)

@@ -10,6 +10,7 @@ bool set_math_threads(int blas_threads) {
   using SetThreads = void (*)(int);
   auto* openblas_set_num_threads = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
   if (!openblas_set_num_threads) return false;
+  if (blas_threads == 0) return true;
   openblas_set_num_threads(blas_threads);
   return true;
 }

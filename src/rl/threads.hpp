@@ -5,6 +5,7 @@
 // OpenBLAS (looked up at run time, so another BLAS behind libblas.so.3 is simply left alone).
 namespace etank::rl {
 
+// blas_threads 0 leaves OpenBLAS as the environment configured it (OPENBLAS_NUM_THREADS, else all cores).
 // Returns false when no OpenBLAS is loaded (its thread count then stays as the environment set it).
 bool set_math_threads(int blas_threads);
 

@@ -95,7 +95,7 @@ TEST(ConfigTest, OutOfRangeValuesNameTheKey) {
   EXPECT_NE(error_of({"sac.gamma=1.5"}).find("sac.gamma"), std::string::npos);
   EXPECT_NE(error_of({"sac.tau=0"}).find("sac.tau"), std::string::npos);
   EXPECT_NE(error_of({"schedule.epochs=0"}).find("schedule.epochs"), std::string::npos);
-  EXPECT_NE(error_of({"run.threads=0"}).find("run.threads"), std::string::npos);
+  EXPECT_NE(error_of({"run.threads=-1"}).find("run.threads"), std::string::npos);
   EXPECT_NE(error_of({"exploration.mode=boltzmann"}).find("exploration.mode"), std::string::npos);
   EXPECT_NE(error_of({"tank.initial_energy_j=-1"}).find("tank.initial_energy_j"), std::string::npos);
 }
