@@ -17,19 +17,26 @@ namespace {
 namespace fs = std::filesystem;
 using testing_support::run_etank;
 
-class PendulumStudy : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
+// One study run feeds every check: ctest runs each test in its own process, so separate tests would each
+// pay for a whole study.
+class PendulumStudy {
+ public:
+  PendulumStudy() {
     dir_ = new fs::path(fs::temp_directory_path() / ("etank_study_test_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     first_run_ = new testing_support::CommandResult(
         run_etank("reproduce pendulum --profile smoke --seeds 0,1 --jobs 2 --out " + dir_->string()));
   }
-  static void TearDownTestSuite() {
+  ~PendulumStudy() {
     fs::remove_all(*dir_);
     delete dir_;
     delete first_run_;
   }
+  void runs_every_stage_and_writes_every_artefact();
+  void summary_agrees_with_the_csvs_behind_it();
+  void re_run_resumes_without_redoing_finished_stages();
+  void a_different_study_in_the_same_directory_is_refused();
+
   static std::vector<double> numbers(const fs::path& csv, const std::string& name) {
     const auto table = io::read_csv(csv.string());
     std::vector<double> v;
@@ -44,7 +51,7 @@ class PendulumStudy : public ::testing::Test {
 fs::path* PendulumStudy::dir_ = nullptr;
 testing_support::CommandResult* PendulumStudy::first_run_ = nullptr;
 
-TEST_F(PendulumStudy, RunsEveryStageAndWritesEveryArtefact) {
+void PendulumStudy::runs_every_stage_and_writes_every_artefact() {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->output;
   for (const char* figure : {"fig6a_training_return.png", "fig6b_training_energy.png",
                              "fig6c_inference_position_error.png", "fig6d_inference_energy.png",
@@ -66,7 +73,7 @@ TEST_F(PendulumStudy, RunsEveryStageAndWritesEveryArtefact) {
   EXPECT_TRUE(fs::exists(*dir_ / "summary.md"));
 }
 
-TEST_F(PendulumStudy, SummaryAgreesWithTheCsvsBehindIt) {
+void PendulumStudy::summary_agrees_with_the_csvs_behind_it() {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->output;
   const auto s = summary();
   for (const char* agent : {"phi_inf", "phi_e0"}) {
@@ -98,7 +105,7 @@ TEST_F(PendulumStudy, SummaryAgreesWithTheCsvsBehindIt) {
   EXPECT_GT(e0[0].get<double>(), 0.0);
 }
 
-TEST_F(PendulumStudy, ReRunResumesWithoutRedoingFinishedStages) {
+void PendulumStudy::re_run_resumes_without_redoing_finished_stages() {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->output;
   const auto again = run_etank("reproduce pendulum --profile smoke --seeds 0,1 --jobs 2 --out " + dir_->string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -106,11 +113,31 @@ TEST_F(PendulumStudy, ReRunResumesWithoutRedoingFinishedStages) {
   EXPECT_NE(again.output.find("[evaluate] already done"), std::string::npos) << again.output;
 }
 
-TEST_F(PendulumStudy, ADifferentStudyInTheSameDirectoryIsRefused) {
+void PendulumStudy::a_different_study_in_the_same_directory_is_refused() {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->output;
   const auto other = run_etank("reproduce pendulum --profile smoke --seeds 0,2 --out " + dir_->string());
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.output.find("holds a different study"), std::string::npos) << other.output;
+}
+
+TEST(PendulumStudyEndToEnd, SmokeProfileArtefactsSummaryResumeAndRefusal) {
+  PendulumStudy study;
+  {
+    SCOPED_TRACE("every stage and artefact");
+    study.runs_every_stage_and_writes_every_artefact();
+  }
+  {
+    SCOPED_TRACE("summary vs CSVs");
+    study.summary_agrees_with_the_csvs_behind_it();
+  }
+  {
+    SCOPED_TRACE("resume");
+    study.re_run_resumes_without_redoing_finished_stages();
+  }
+  {
+    SCOPED_TRACE("a different study");
+    study.a_different_study_in_the_same_directory_is_refused();
+  }
 }
 
 TEST(PendulumStudyInput, BadArgumentsAreOneLineErrors) {
