@@ -8,5 +8,5 @@ etank_add_test(evaluate_cli_test
 add_dependencies(evaluate_cli_test etank)
 # Replaces global operator new to count allocations: a binary of its own so no other test is affected.
 etank_add_test(sim_allocation_test
-  SOURCES step_allocation_test.cpp
+  SOURCES step_allocation_test.cpp ../support/allocation_counter.cpp
   LIBS etank_sim)

@@ -2,24 +2,12 @@
 // allocate: it runs at the physics rate. Counts global operator new, so it is a binary of its own.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "../support/allocation_counter.hpp"
+
 
 #include "envs/registry.hpp"
 #include "wrappers/force_field.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace etank {
 namespace {
@@ -31,14 +19,14 @@ TEST(StepAllocation, ResetAndStepAllocateNothing) {
   config.force_field = wrappers::parse_force_field("rod:0,1,-1@10");
   auto env = envs::make_env(config);
   env->reset(0);
-  const long before = g_allocations.load();
+  const long before = testing_support::allocations_so_far();
   bool depleted = false;
   const double action[1] = {1.0};
   for (int episode = 0; episode < 3; ++episode) {
     env->reset(episode);
     for (int k = 0; k < 500; ++k) depleted = env->step(action).info.tank_depleted || depleted;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
   EXPECT_TRUE(depleted);
 }
 

@@ -9,5 +9,5 @@ etank_add_test(tank_theory_test
   LIBS etank_tank)
 # Replaces global operator new to count allocations: a binary of its own so no other test is affected.
 etank_add_test(tank_allocation_test
-  SOURCES allocation_test.cpp
+  SOURCES allocation_test.cpp ../support/allocation_counter.cpp
   LIBS etank_tank)

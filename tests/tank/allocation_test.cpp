@@ -1,25 +1,13 @@
 // The per-step tank calls must not allocate: a real-time torque loop cannot afford the heap.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "../support/allocation_counter.hpp"
+
 #include <vector>
 
 #include "tank/energy_tank.hpp"
 #include "tank/passivity_monitor.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace etank::tank {
 namespace {
@@ -31,7 +19,7 @@ TEST(TankAllocation, GateUpdateAndMonitorAllocateNothing) {
   PassivityMonitor monitor(1e-6);
   const std::vector<double> w(7, 1.0), q0(7, 0.0), q1(7, 0.01), dq(7, -0.01);
   std::vector<double> w_bar(7);
-  const long before = g_allocations.load();
+  const long before = testing_support::allocations_so_far();
   for (int k = 0; k < 1000; ++k) {  // crosses depletion on the way
     tank.gate(w, w_bar);
     tank.update(w_bar, q0, q1);
@@ -42,12 +30,12 @@ TEST(TankAllocation, GateUpdateAndMonitorAllocateNothing) {
     (void)tank.depleted();
   }
   tank.reset();
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
   EXPECT_GT(tank.level(), 0.0);
   // Sanity: the counter does see allocations.
   auto* probe = new std::vector<double>(3);
   delete probe;
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(testing_support::allocations_so_far() - before, 0);
 }
 
 }  // namespace
