@@ -29,14 +29,19 @@ int main(int argc, char** argv) {
     seeds.push_back(bytes.str());
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  // ETANK_FUZZ_FIRST_MUTATION=N resumes the sequence past a finding (the mutations are numbered).
+  const char* first = std::getenv("ETANK_FUZZ_FIRST_MUTATION");
+  const std::uint64_t first_mutation = first ? std::strtoull(first, nullptr, 10) : 0;
   std::uint64_t executions = 0;
   while (std::chrono::steady_clock::now() < deadline) {
-    const std::string& seed = seeds[executions % seeds.size()];
+    const std::uint64_t mutation = first_mutation + executions;
+    const std::string& seed = seeds[mutation % seeds.size()];
+    // A sanitizer report aborts the process: the last mutation printed is where it happened.
+    std::fprintf(stderr, "mutation %llu\n", static_cast<unsigned long long>(mutation));
     try {
-      etank::fuzzing::check_checkpoint_input(etank::fuzzing::mutate_checkpoint_input(seed, executions));
+      etank::fuzzing::check_checkpoint_input(etank::fuzzing::mutate_checkpoint_input(seed, mutation));
     } catch (const etank::fuzzing::Finding& finding) {
-      std::printf("finding at mutation %llu of seed %zu: %s\n", static_cast<unsigned long long>(executions),
-                  static_cast<std::size_t>(executions % seeds.size()), finding.what());
+      std::printf("finding at mutation %llu: %s\n", static_cast<unsigned long long>(mutation), finding.what());
       return 1;
     }
     ++executions;

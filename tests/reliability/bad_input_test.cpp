@@ -1,0 +1,210 @@
+// One table of malformed inputs across the CLI, configs, MJCF paths, checkpoints, TorchScript files and
+// environment actions. Every case runs the built etank binary under `timeout` in a scratch workspace and
+// must: exit with 2 (etank's user-error code), print exactly one line that names the problem, neither
+// crash (exit >= 128) nor hang (timeout's 124), and leave the workspace exactly as it was (no new, partial
+// or rewritten output directory, no staging leftovers).
+#include <gtest/gtest.h>
+#include <torch/script.h>
+
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../cli/cli_runner.hpp"
+#include "reliability_support.hpp"
+
+namespace etank::testing_support {
+namespace {
+
+struct BadInput {
+  std::string name;
+  std::string arguments;          // "{ws}" stands for the case's workspace directory
+  std::string expected_message;   // a fragment the one line must contain
+  std::function<void(const fs::path& ws)> prepare = {};
+  std::string environment = "";   // VAR=value prefix, "{ws}" substituted too
+};
+
+std::string substitute(std::string text, const fs::path& ws) {
+  for (std::size_t at; (at = text.find("{ws}")) != std::string::npos;) text.replace(at, 4, ws.string());
+  return text;
+}
+
+std::function<void(const fs::path&)> file(const std::string& name, const std::string& content) {
+  return [=](const fs::path& ws) { write_text(ws / name, content); };
+}
+
+void save_torchscript(const fs::path& path, const std::string& forward_body) {
+  torch::jit::Module module("BadPolicy");
+  module.define("def forward(self, x):\n    " + forward_body + "\n");
+  module.save(path.string());
+}
+
+std::function<void(const fs::path&)> torchscript(const std::string& forward_body) {
+  return [=](const fs::path& ws) { save_torchscript(ws / "policy.pt", forward_body); };
+}
+
+// A run directory, then one change that breaks it.
+std::function<void(const fs::path&)> broken_run(std::function<void(const fs::path& run)> damage) {
+  return [=](const fs::path& ws) { damage(make_run_directory(ws / "run")); };
+}
+
+void truncate_half(const fs::path& path) { fs::resize_file(path, fs::file_size(path) / 2); }
+
+void flip_middle_byte(const fs::path& path) {
+  std::string bytes = read_text(path);
+  bytes[bytes.size() / 2] ^= 0x20;
+  write_text(path, bytes);
+}
+
+const std::string kEval = "evaluate --episodes 1 --out {ws}/out ";
+const std::string kTrain = "train --out {ws}/out --config {ws}/c.yaml ";
+
+std::vector<BadInput> bad_inputs() {
+  return {
+      // The CLI itself.
+      {"unknown_subcommand", "fly", "subcommand"},
+      {"evaluate_without_out", "evaluate --policy zero", "--out"},
+      {"evaluate_zero_episodes", "evaluate --episodes 0 --out {ws}/out", "--episodes 0"},
+      {"evaluate_episodes_not_a_number", "evaluate --episodes many --out {ws}/out", "many"},
+      {"evaluate_unknown_env", kEval + "--env moon", "moon"},
+      {"evaluate_unknown_tank_mode", kEval + "--tank sometimes", "sometimes"},
+      {"evaluate_negative_tank_init", kEval + "--tank inference --tank-init -1", "--tank-init"},
+      {"evaluate_unknown_tank_rule", kEval + "--tank-rule refill_always", "refill_always"},
+      {"evaluate_negative_passivity_tol", kEval + "--passivity-tol -1", "--passivity-tol"},
+      {"evaluate_out_holds_files", "evaluate --episodes 1 --out {ws}/taken", "taken", file("taken/x", "x")},
+      // --force
+      {"force_without_body", kEval + "--force 1,2,3", "--force"},
+      {"force_two_components", kEval + "--force rod:1,2", "three force components"},
+      {"force_not_a_number", kEval + "--force rod:1,x,3", "'x' is not a finite number"},
+      {"force_infinite", kEval + "--force rod:inf,0,0", "'inf' is not a finite number"},
+      {"force_negative_step", kEval + "--force rod:1,0,0@-4", "step '-4'"},
+      {"force_unknown_body", kEval + "--force elbow:1,0,0", "elbow"},
+      {"force_on_the_world", kEval + "--force world:1,0,0", "world body"},
+      {"force_that_diverges", kEval + "--policy zero --force rod:1e30,1e30,1e30", "environment 'pendulum'"},
+      // --policy
+      {"policy_unknown", kEval + "--policy clever", "unknown policy 'clever'"},
+      {"policy_constant_out_of_range", kEval + "--policy constant:2", "outside [-1, 1]"},
+      {"policy_constant_nan", kEval + "--policy constant:nan", "'nan' is not a finite number"},
+      {"policy_constant_wrong_size", kEval + "--policy constant:0.1,0.2", "2 values given"},
+      {"policy_sine_one_value", kEval + "--policy sine:0.5", "2 values"},
+      {"policy_door_expert_on_pendulum", kEval + "--policy scripted:door", "scripted:door"},
+      // task-energy and reproduce
+      {"task_energy_with_gate", "task-energy --policy zero --tank inference --out {ws}/out", "--tank must be off"},
+      {"task_energy_negative_margin", "task-energy --policy zero --margin -1 --out {ws}/out", "--margin"},
+      {"task_energy_zero_episodes", "task-energy --policy zero --episodes 0 --out {ws}/out", "--episodes 0"},
+      {"reproduce_unknown_profile", "reproduce pendulum --profile huge --out {ws}/out", "huge"},
+      {"reproduce_bad_seeds", "reproduce pendulum --profile smoke --seeds 1,one --out {ws}/out", "one"},
+      {"reproduce_zero_jobs", "reproduce pendulum --jobs 0 --out {ws}/out", "--jobs"},
+      {"reproduce_missing_config", "reproduce pendulum --profile smoke --config {ws}/none.yaml --out {ws}/out",
+       "none.yaml"},
+      // MJCF paths (the assets directory is $ETANK_ASSETS)
+      {"mjcf_missing", kEval + "--policy zero", "pendulum.xml", {}, "ETANK_ASSETS={ws}"},
+      {"mjcf_malformed", kEval + "--policy zero", "pendulum.xml",
+       file("pendulum.xml", "<mujoco><worldbody><body name='rod'>"), "ETANK_ASSETS={ws}"},
+      {"mjcf_position_actuator", kEval + "--policy zero", "bias",
+       file("pendulum.xml",
+            "<mujoco><option timestep='0.002'/><worldbody><body name='rod'><joint name='hinge' type='hinge'/>"
+            "<geom type='capsule' size='0.05' fromto='0 0 0 0 0 1'/></body></worldbody>"
+            "<actuator><position joint='hinge' kp='10'/></actuator></mujoco>"),
+       "ETANK_ASSETS={ws}"},
+      // Training configs
+      {"config_missing", "train --out {ws}/out --config {ws}/none.yaml", "cannot open"},
+      {"config_not_yaml", kTrain, "not valid YAML", file("c.yaml", "sac: [1, 2\n")},
+      {"config_top_level_list", kTrain, "top level", file("c.yaml", "- 1\n- 2\n")},
+      {"config_unknown_section", kTrain, "unknown section 'optimizer'", file("c.yaml", "optimizer: {lr: 1}\n")},
+      {"config_unknown_key", kTrain, "unknown key 'sac.learning_rate'", file("c.yaml", "sac: {learning_rate: 1}\n")},
+      {"config_wrong_type", kTrain, "schedule.epochs: expected an integer", file("c.yaml", "schedule: {epochs: many}\n")},
+      {"config_gamma_out_of_range", kTrain, "sac.gamma", file("c.yaml", "sac: {gamma: 2}\n")},
+      {"config_empty_hidden_layers", kTrain, "sac.hidden_layers", file("c.yaml", "sac: {hidden_layers: []}\n")},
+      {"config_nan_learning_rate", kTrain, "sac.actor_lr", file("c.yaml", "sac: {actor_lr: .nan}\n")},
+      {"config_override_syntax", kTrain + "--set epochs=3", "section.key=value", file("c.yaml", "")},
+      {"config_override_unknown_key", kTrain + "--set run.speed=3", "run.speed", file("c.yaml", "")},
+      {"config_override_wrong_type", kTrain + "--set run.seed=-1", "run.seed", file("c.yaml", "")},
+      // `etank train` arguments
+      {"train_out_holds_files", kTrain, "already holds files", [](const fs::path& ws) {
+         write_text(ws / "c.yaml", "");
+         write_text(ws / "out" / "notes.txt", "mine");
+       }},
+      {"train_resume_not_a_run", "train --resume {ws}", "not a training run directory"},
+      {"train_too_many_threads", kTrain + "--threads 300", "--threads 300", file("c.yaml", "")},
+      {"train_without_config", "train --out {ws}/out", "--config"},
+      // Checkpoints (a real run directory, then damaged)
+      {"checkpoint_truncated", "train --resume {ws}/run", "learner.pt is truncated",
+       broken_run([](const fs::path& run) { truncate_half(run / "checkpoints/latest/learner.pt"); })},
+      {"checkpoint_flipped_byte", kEval + "--policy {ws}/run", "agent.json is corrupt",
+       broken_run([](const fs::path& run) { flip_middle_byte(run / "checkpoints/latest/agent.json"); })},
+      {"checkpoint_without_manifest", kEval + "--policy {ws}/run", "manifest.json is missing",
+       broken_run([](const fs::path& run) { fs::remove(run / "checkpoints/latest/manifest.json"); })},
+      {"checkpoint_manifest_garbage", kEval + "--policy {ws}/run", "manifest.json is corrupt",
+       broken_run([](const fs::path& run) { write_text(run / "checkpoints/latest/manifest.json", "{\"files\": ["); })},
+      {"checkpoint_manifest_wrong_types", kEval + "--policy {ws}/run", "manifest.json",
+       broken_run([](const fs::path& run) {
+         write_text(run / "checkpoints/latest/manifest.json",
+                    R"({"format": "etank-checkpoint-1", "files": {"learner.pt": 12, "agent.json": "x"}})");
+       })},
+      {"checkpoint_escaping_file_name", kEval + "--policy {ws}/run", "manifest.json",
+       broken_run([](const fs::path& run) {
+         write_text(run / "checkpoints/latest/manifest.json",
+                    R"({"format": "etank-checkpoint-1", "files": {"/etc/hostname": {"bytes": 1, "fnv1a64": "0"}}})");
+       })},
+      {"checkpoint_other_network_shape", kEval + "--policy {ws}/run", "has shape",
+       broken_run([](const fs::path& run) {
+         config::TrainConfig wider = tiny_train_config();
+         wider.sac.hidden_layers = {16};
+         write_text(run / "config.yaml", config::to_yaml(wider));
+       })},
+      {"checkpoint_for_other_env", kEval + "--env door --policy {ws}/run", "has shape",
+       broken_run([](const fs::path&) {})},
+      // TorchScript files
+      {"torchscript_missing", kEval + "--policy torchscript:{ws}/none.pt", "none.pt"},
+      {"torchscript_garbage", kEval + "--policy torchscript:{ws}/policy.pt", "policy.pt",
+       file("policy.pt", "this is not a zip archive")},
+      {"torchscript_empty", kEval + "--policy torchscript:{ws}/policy.pt", "policy.pt", file("policy.pt", "")},
+      {"torchscript_wrong_output_size", kEval + "--policy torchscript:{ws}/policy.pt", "policy.pt",
+       torchscript("return x")},
+      {"torchscript_forward_fails", kEval + "--policy torchscript:{ws}/policy.pt", "policy.pt",
+       torchscript("return x.view(7, 7)")},
+      // Environment actions: a policy whose actions are not finite never reaches the physics.
+      {"action_nan", kEval + "--policy torchscript:{ws}/policy.pt", "nan",
+       torchscript("return torch.full_like(x[..., 0:1], float('nan'))")},
+      {"action_inf", kEval + "--policy torchscript:{ws}/policy.pt", "inf",
+       torchscript("return torch.full_like(x[..., 0:1], float('inf'))")},
+  };
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, FailsWithOneLineAndLeavesNothingBehind) {
+  const BadInput& input = GetParam();
+  const fs::path ws = fresh_directory(input.name);
+  if (input.prepare) input.prepare(ws);
+  const auto before = snapshot(ws);
+  const std::string command = "cd " + ws.string() + " && " + substitute(input.environment, ws) +
+                              " timeout -k 5 120 " + ETANK_BINARY + " " + substitute(input.arguments, ws);
+  const CommandResult result = run_command(command);
+  EXPECT_NE(result.exit_code, 124) << "hung: " << command;
+  EXPECT_LT(result.exit_code, 128) << "crashed: " << command << "\n" << result.output;
+  EXPECT_EQ(result.exit_code, 2) << command << "\n" << result.output;
+  EXPECT_EQ(line_count(result.output), 1u) << command << "\n" << result.output;
+  EXPECT_NE(result.output.find(input.expected_message), std::string::npos)
+      << "expected '" << input.expected_message << "' in: " << result.output;
+  EXPECT_EQ(result.output.find("internal error"), std::string::npos) << result.output;
+  const auto after = snapshot(ws);
+  for (const auto& [path, content] : after)
+    EXPECT_TRUE(before.count(path) && before.at(path) == content) << "new or rewritten: " << path;
+  for (const auto& [path, content] : before) EXPECT_TRUE(after.count(path)) << "removed: " << path;
+  if (!HasFailure()) fs::remove_all(ws);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInputTest, ::testing::ValuesIn(bad_inputs()),
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(BadInputTable, HasAtLeastFortyDistinctCases) {
+  std::set<std::string> names;
+  for (const auto& input : bad_inputs()) EXPECT_TRUE(names.insert(input.name).second) << input.name;
+  EXPECT_GE(names.size(), 40u);
+}
+
+}  // namespace
+}  // namespace etank::testing_support
