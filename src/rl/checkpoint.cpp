@@ -63,7 +63,7 @@ std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes
     std::map<std::string, torch::Tensor> state;
     for (const auto& entry : value.toGenericDict()) state[entry.key().toStringRef()] = entry.value().toTensor();
     return state;
-  } catch (const c10::Error& error) {
+  } catch (const std::exception&) {  // c10::Error, and std::out_of_range from the unpickler (found by fuzzing)
     throw UserError(fmt::format("checkpoint {}: learner.pt is not a readable tensor archive", directory.string()));
   }
 }

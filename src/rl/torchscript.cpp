@@ -34,7 +34,12 @@ class TorchScriptPolicy final : public Policy {
     float* input = input_.data_ptr<float>();
     for (std::size_t i = 0; i < observation.size(); ++i) input[i] = static_cast<float>(observation[i]);
     torch::NoGradGuard no_grad;
-    const torch::Tensor output = module_.forward({input_}).toTensor().to(torch::kFloat64).contiguous();
+    torch::Tensor output;
+    try {
+      output = module_.forward({input_}).toTensor().to(torch::kFloat64).contiguous();
+    } catch (const std::exception& error) {  // torch::jit::JITException is not a c10::Error
+      throw UserError(fmt::format("policy torchscript:{}: forward failed ({})", name_, first_line(error.what())));
+    }
     const double* values = output.data_ptr<double>();
     for (std::size_t j = 0; j < action_size_; ++j) {
       if (!std::isfinite(values[j]))
@@ -106,9 +111,11 @@ std::unique_ptr<Policy> load_torchscript_policy(const std::filesystem::path& pat
     const c10::IValue value = module.forward({probe});
     if (!value.isTensor()) throw UserError(fmt::format("policy torchscript:{}: forward does not return a tensor", name));
     output = value.toTensor();
-  } catch (const c10::Error& error) {
+  } catch (const UserError&) {
+    throw;
+  } catch (const std::exception& error) {  // c10::Error, or torch::jit::JITException from the interpreter
     throw UserError(fmt::format("policy torchscript:{}: forward fails on a [1, {}] float observation ({})", name,
-                                env.observation_size, first_line(error.what_without_backtrace())));
+                                env.observation_size, first_line(error.what())));
   }
   if (output.numel() != static_cast<std::int64_t>(env.action_size))
     throw UserError(fmt::format("policy torchscript:{}: the module outputs {} values per observation, but environment "
