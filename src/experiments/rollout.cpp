@@ -30,6 +30,24 @@ void check_action(std::span<const double> action, const RolloutOptions& options,
   }
 }
 
+// Any Env, not only MuJoCo's: a NaN observation or reward would otherwise reach the policy and the books.
+// step < 0 names the episode's reset. Formats only on failure (this runs every step).
+void check_env_outputs(std::span<const double> observation, double reward, const std::string& env_name,
+                       int episode, int step) {
+  auto when = [&] {
+    return step < 0 ? fmt::format("episode {}, reset", episode) : fmt::format("episode {}, step {}", episode, step);
+  };
+  for (std::size_t i = 0; i < observation.size(); ++i) {
+    if (!std::isfinite(observation[i])) {
+      throw UserError(fmt::format("environment '{}' returned a non-finite observation at {}: component {} is {}",
+                                  env_name, when(), i, observation[i]));
+    }
+  }
+  if (!std::isfinite(reward)) {
+    throw UserError(fmt::format("environment '{}' returned a non-finite reward at {}: {}", env_name, when(), reward));
+  }
+}
+
 // Accumulates one episode's record from the steps as they come.
 class EpisodeBooks {
  public:
@@ -102,11 +120,13 @@ RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptio
     const envs::ResetResult reset = env.reset(seed);
     EpisodeBooks books(episode, seed, spec.metric_names.size(), reset.info);
     std::span<const double> observation = reset.observation;
+    check_env_outputs(observation, 0.0, spec.name, episode, -1);
     bool done = false;
     while (!done) {
       policy.act(observation, action);
       check_action(action, options, episode, books.steps());
       const envs::StepResult step = env.step(action);
+      check_env_outputs(step.observation, step.reward, spec.name, episode, books.steps());
       if (options.step_sink != nullptr) {
         const StepRecord record{episode, books.steps(), (books.steps() + 1) * spec.control_dt_s, step.reward,
                                 &step.info};

@@ -66,7 +66,8 @@ struct RolloutResult {
 };
 
 // Throws UserError when the policy's action size does not match the environment, or when the policy
-// produces a non-finite action (naming the episode, step and component).
+// produces a non-finite action, or the environment a non-finite observation or reward (naming the episode,
+// step and component).
 RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptions& options);
 
 struct RolloutSummary {

@@ -30,6 +30,26 @@ const char* actuator_name(const mjModel& model, int actuator) {
   return name != nullptr ? name : "(unnamed)";
 }
 
+// MuJoCo's default warning handler prints to stdout and appends to MUJOCO_LOG.TXT in the working directory:
+// a stray file in the user's folder and extra lines beside etank's one-line error. The warnings that matter
+// are counted in mjData::warning and become errors in check_simulation_healthy().
+void drop_mujoco_warning(const char*) {}
+
+// A non-finite observation or reward would be stored in a replay buffer or averaged into a figure without a
+// trace, so it stops the episode here, naming the quantity and the simulated time.
+void require_finite_outputs(const std::string& env_name, double time_s, std::span<const double> observation,
+                            double reward) {
+  for (std::size_t i = 0; i < observation.size(); ++i) {
+    if (!std::isfinite(observation[i])) {
+      throw UserError(fmt::format("environment '{}': observation component {} is {} at t = {} s", env_name, i,
+                                  observation[i], time_s));
+    }
+  }
+  if (!std::isfinite(reward)) {
+    throw UserError(fmt::format("environment '{}': reward is {} at t = {} s", env_name, reward, time_s));
+  }
+}
+
 }  // namespace
 
 MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
@@ -39,6 +59,11 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
       tank_(options.tank),
       monitor_(options.passivity_tolerance_j) {
   assert(model_ != nullptr);
+  static const bool mujoco_warnings_silenced = [] {
+    mju_user_warning = drop_mujoco_warning;
+    return true;
+  }();
+  (void)mujoco_warnings_silenced;
   // The passivity check needs MuJoCo's own E = potential + kinetic energy, whatever the MJCF says.
   model_->opt.enableflags |= mjENBL_ENERGY;
   data_ = make_data(*model_);
@@ -130,6 +155,7 @@ envs::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   std::fill(tau_mean_.begin(), tau_mean_.end(), 0.0);
   observe(*data_, observation_);
+  require_finite_outputs(spec_.name, data_->time, observation_, 0.0);
   envs::ResetResult result;
   result.observation = observation_;
   result.info = make_info(0.0, 0.0, envs::StepInfo::kNotAvailable);
@@ -158,6 +184,7 @@ envs::StepResult MujocoEnv::step(std::span<const double> action) {
   result.observation = observation_;
   result.reward = reward(*data_, tau_mean_);
   result.terminated = is_terminal(*data_);
+  require_finite_outputs(spec_.name, data_->time, result.observation, result.reward);
   result.info = make_info(delta_e_j, port_work_j, residual_j);
   return result;
 }
@@ -241,11 +268,11 @@ void MujocoEnv::check_action(std::span<const double> action) const {
 }
 
 // MuJoCo silently resets the state on NaN/huge values (and counts a warning): that would fake the energy
-// books, so it is an error here.
+// books, so it is an error here — a UserError, since inputs cause it (a huge --force, an unstable model).
 void MujocoEnv::check_simulation_healthy() const {
   for (int warning : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
     if (data_->warning[warning].number > 0) {
-      throw std::runtime_error(
+      throw UserError(
           fmt::format("environment '{}': simulation diverged at t = {} s (MuJoCo "
                       "reset a non-finite state)",
                       spec_.name, data_->time));
