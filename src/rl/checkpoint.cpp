@@ -1,5 +1,8 @@
 #include "rl/checkpoint.hpp"
 
+#include <caffe2/serialize/inline_container.h>
+#include <caffe2/serialize/read_adapter_interface.h>
+#include <torch/csrc/jit/serialization/import_read.h>
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -57,9 +60,34 @@ std::string learner_bytes(const SacLearner& learner) {
   return std::string(bytes.begin(), bytes.end());
 }
 
+// torch::pickle_load's own reader (libtorch 1.13) copies n bytes from any position without a bounds check, so
+// a malformed archive makes miniz read outside the buffer (ASan: heap-buffer-overflow / use-after-free in
+// mz_zip_reader_init, found by the checkpoint mutations). This reader clamps: miniz sees a short read and
+// refuses the archive with a c10::Error.
+class BoundedReader final : public caffe2::serialize::ReadAdapterInterface {
+ public:
+  explicit BoundedReader(const std::string& bytes) : bytes_(bytes) {}
+  size_t size() const override { return bytes_.size(); }
+  size_t read(uint64_t pos, void* buf, size_t n, const char* /*what*/ = "") const override {
+    if (pos >= bytes_.size()) return 0;
+    n = std::min<size_t>(n, bytes_.size() - pos);
+    std::memcpy(buf, bytes_.data() + pos, n);
+    return n;
+  }
+
+ private:
+  const std::string& bytes_;
+};
+
+// What torch::pickle_load does (archive "data", no prefixes), with the bounded reader.
+c10::IValue pickle_load_bounded(const std::string& bytes) {
+  caffe2::serialize::PyTorchStreamReader reader(std::make_shared<BoundedReader>(bytes));
+  return torch::jit::readArchiveAndTensors("data", "", "", c10::nullopt, c10::nullopt, c10::nullopt, reader);
+}
+
 std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes, const fs::path& directory) {
   try {
-    const c10::IValue value = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end()));
+    const c10::IValue value = pickle_load_bounded(bytes);
     std::map<std::string, torch::Tensor> state;
     for (const auto& entry : value.toGenericDict()) state[entry.key().toStringRef()] = entry.value().toTensor();
     return state;
