@@ -194,7 +194,15 @@ void SacLearner::load_state(const std::map<std::string, torch::Tensor>& state) {
     if (found->second.sizes() != like.sizes() || found->second.scalar_type() != like.scalar_type())
       throw UserError(fmt::format("checkpoint: entry '{}' has shape {} but this configuration needs {}", name,
                                   shape_text(found->second), shape_text(like)));
-    return found->second;
+    // A malformed archive can declare a tensor larger than its storage: copying it read address 0 (SEGV,
+    // found by the checkpoint mutations). Saved tensors are contiguous clones, so require that, in bounds.
+    const torch::Tensor& tensor = found->second;
+    const bool backed = tensor.numel() == 0 ||
+                        (tensor.is_contiguous() && tensor.storage().data() != nullptr &&
+                         static_cast<std::size_t>(tensor.storage_offset() + tensor.numel()) * tensor.element_size() <=
+                             tensor.storage().nbytes());
+    if (!backed) throw UserError(fmt::format("checkpoint: entry '{}' is not backed by its stored data", name));
+    return tensor;
   };
   torch::NoGradGuard no_grad;
   for (const auto& [module_name, module] :
