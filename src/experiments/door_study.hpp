@@ -22,38 +22,16 @@
 #include <string>
 
 #include "sim/mujoco_env.hpp"
+#include "wrappers/periodic_force_field.hpp"
 #include "wrappers/wrapper.hpp"
 
 namespace etank::experiments {
-
-struct PeriodicForce {
-  std::string body = "hand";
-  std::array<double, 3> direction = {0.0, 0.0, 1.0};  // unit vector, world frame
-  double amplitude_n = 20.0;
-  double frequency_hz = 1.0;
-};
-
-// F_k = A sin(2π f t_k) · direction at agent step k (t_k = k · control_dt), on the body's centre of mass.
-class PeriodicForceField final : public wrappers::EnvWrapper {
- public:
-  // physics: the MujocoEnv at the bottom of inner. Throws UserError for an unknown body (listing the bodies)
-  // or a non-finite/negative amplitude or frequency.
-  PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const PeriodicForce& force);
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  envs::StepResult step(std::span<const double> action) override;
-
- private:
-  sim::MujocoEnv& physics_;
-  int body_id_;
-  PeriodicForce force_;
-  int step_ = 0;
-};
 
 struct DoorStudyOptions {
   std::filesystem::path out_dir;
   int episodes = 100;                       // per condition, and for the e* estimate
   std::string policy = "scripted:door";     // any policy by name (experiments/policy_factory.hpp)
-  PeriodicForce force;
+  wrappers::PeriodicForce force;
   double margin = 0.0;                      // e0 = e*·(1 + margin); the paper: 0
   std::uint64_t seed = 0;                   // evaluation seeds from here; e* from seed + kEstimateSeedOffset
   double passivity_tolerance_j = 0.01;      // residuals above count as violations in the summary

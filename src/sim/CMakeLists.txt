@@ -25,6 +25,7 @@ add_library(etank_sim
   ${PROJECT_SOURCE_DIR}/src/wrappers/extended_termination.cpp
   ${PROJECT_SOURCE_DIR}/src/wrappers/extended_state.cpp
   ${PROJECT_SOURCE_DIR}/src/wrappers/force_field.cpp
+  ${PROJECT_SOURCE_DIR}/src/wrappers/periodic_force_field.cpp
   ${PROJECT_SOURCE_DIR}/src/rl/scripted_policies.cpp)
 # Tasks added later list their files here, e.g. ${PROJECT_SOURCE_DIR}/src/envs/door.cpp (issue 6).
 target_sources(etank_sim PRIVATE joint_velocity_transducer.cpp ${PROJECT_SOURCE_DIR}/src/envs/door.cpp

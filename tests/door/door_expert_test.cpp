@@ -35,9 +35,9 @@ EpisodeOutcome run_expert(std::uint64_t seed, bool gate, double initial_energy_j
   sim::MujocoEnv& bottom = *door;
   std::unique_ptr<envs::Env> env = std::move(door);
   if (field_amplitude_n > 0.0) {
-    experiments::PeriodicForce force;
+    wrappers::PeriodicForce force;
     force.amplitude_n = field_amplitude_n;
-    env = std::make_unique<experiments::PeriodicForceField>(std::move(env), bottom, force);
+    env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), bottom, force);
   }
   envs::DoorExpert expert(sim::find_asset(envs::kDoorAsset));
   expert.reset(seed);
