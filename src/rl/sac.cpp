@@ -202,6 +202,9 @@ void SacLearner::load_state(const std::map<std::string, torch::Tensor>& state) {
                          static_cast<std::size_t>(tensor.storage_offset() + tensor.numel()) * tensor.element_size() <=
                              tensor.storage().nbytes());
     if (!backed) throw UserError(fmt::format("checkpoint: entry '{}' is not backed by its stored data", name));
+    // Training refuses to save non-finite values, so a NaN here was made elsewhere: do not resume from it.
+    if (tensor.is_floating_point() && !torch::isfinite(tensor).all().item<bool>())
+      throw UserError(fmt::format("checkpoint: entry '{}' holds non-finite values", name));
     return tensor;
   };
   torch::NoGradGuard no_grad;

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <span>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "io/atomic_file.hpp"
@@ -85,6 +88,54 @@ std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// Numerical guards: a NaN or Inf (or a value float32 cannot hold: the replay buffer and the networks are
+// float32) stops training where it arises, with the step and the quantity named, before anything is saved
+// from it. The last checkpoint on disk was written from finite values and stays as it was.
+class DivergenceGuard {
+ public:
+  DivergenceGuard(fs::path checkpoints, int last_checkpoint_epoch)
+      : checkpoints_(std::move(checkpoints)), last_checkpoint_epoch_(last_checkpoint_epoch) {}
+  void checkpoint_written(int epoch) { last_checkpoint_epoch_ = epoch; }
+
+  // `where` is a callable giving the place ("epoch 3, env step 450"): formatted only when something is wrong.
+  template <class Where>
+  void check_values(const Where& where, const char* quantity, std::span<const double> values) const {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!fits_float32(values[i])) stop(where(), fmt::format("{} component {} is {}", quantity, i, values[i]));
+  }
+  template <class Where>
+  void check_reward(const Where& where, double reward) const {
+    if (!fits_float32(reward)) stop(where(), fmt::format("the environment's reward is {}", reward));
+  }
+  void check_update(const LoopState& s, const UpdateStats& stats) const {
+    const std::string where = fmt::format("epoch {}, gradient step {}", s.epoch + 1, s.grad_steps + 1);
+    if (!std::isfinite(stats.critic_loss)) stop(where, fmt::format("the critic loss is {}", stats.critic_loss));
+    if (!std::isfinite(stats.actor_loss)) stop(where, fmt::format("the actor loss is {}", stats.actor_loss));
+    if (!(std::isfinite(stats.alpha) && stats.alpha > 0.0))
+      stop(where, fmt::format("the entropy coefficient alpha is {}", stats.alpha));
+  }
+  // Losses can stay finite while a gradient poisons the weights: nothing non-finite goes into a checkpoint.
+  void check_learner(const LoopState& s, const SacLearner& learner) const {
+    for (const auto& [name, tensor] : learner.state())
+      if (tensor.is_floating_point() && !torch::isfinite(tensor).all().item<bool>())
+        stop(fmt::format("the end of epoch {}", s.epoch), fmt::format("learner entry '{}' holds non-finite values", name));
+  }
+
+ private:
+  static bool fits_float32(double value) { return std::isfinite(value) && std::abs(value) <= FLT_MAX; }
+  [[noreturn]] void stop(const std::string& where, const std::string& what) const {
+    const std::string kept =
+        last_checkpoint_epoch_ > 0
+            ? fmt::format("the last good checkpoint ({}, epoch {}) is unchanged", (checkpoints_ / "latest").string(),
+                          last_checkpoint_epoch_)
+            : std::string("no checkpoint had been written yet");
+    throw UserError(fmt::format("training stopped at {}: {}; {}", where, what, kept));
+  }
+
+  fs::path checkpoints_;
+  int last_checkpoint_epoch_;
+};
+
 // progress.csv: the header line, then one line per completed epoch (kept in memory, rewritten atomically).
 std::vector<std::string> read_progress_rows(const fs::path& path, int keep_epochs) {
   std::vector<std::string> rows;
@@ -117,7 +168,8 @@ std::string progress_row(const LoopState& s, const EpochStats& e, double epoch_w
 }
 
 // Mean undiscounted return of deterministic episodes (the policy as it would be evaluated).
-double evaluate_deterministic(SacAgent& agent, envs::Env& env, int episodes, int max_steps, std::uint64_t seed) {
+double evaluate_deterministic(SacAgent& agent, envs::Env& env, int episodes, int max_steps, std::uint64_t seed,
+                              const DivergenceGuard& guard, const LoopState& state) {
   std::mt19937_64 unused(seed);
   std::vector<double> observation(agent.observation_size()), action(agent.action_size());
   double total = 0.0;
@@ -125,8 +177,13 @@ double evaluate_deterministic(SacAgent& agent, envs::Env& env, int episodes, int
     const auto reset = env.reset(derive_seed(seed, static_cast<std::uint64_t>(episode)));
     observation.assign(reset.observation.begin(), reset.observation.end());
     for (int step = 0; step < max_steps; ++step) {
+      const auto where = [&] {
+        return fmt::format("the evaluation after epoch {}, episode {}, step {}", state.epoch, episode + 1, step + 1);
+      };
       agent.act(observation, action, /*deterministic=*/true, unused);
+      guard.check_values(where, "the policy's action", action);
       const auto result = env.step(action);
+      guard.check_reward(where, result.reward);
       total += result.reward;
       observation.assign(result.observation.begin(), result.observation.end());
       if (result.terminated || result.truncated) break;
@@ -151,11 +208,20 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
   state.explore_rng.seed(derive_seed(config.run.seed, 3));
   const fs::path checkpoints = options.run_dir / "checkpoints";
   std::vector<std::string> progress_rows;
+  DivergenceGuard guard(checkpoints, 0);
+  const auto at_env_step = [&] { return fmt::format("epoch {}, env step {}", state.epoch + 1, state.env_steps + 1); };
   // A run killed before its first checkpoint has nothing to restore: resuming it starts it over.
   if (options.resume && fs::exists(checkpoints / "latest")) {
     ReplayBuffer* restore_buffer = checkpoint_has_buffer(checkpoints / "latest") ? &buffer : nullptr;
-    from_json(load_checkpoint(checkpoints / "latest", agent, restore_buffer), state);
+    const json trainer_state = load_checkpoint(checkpoints / "latest", agent, restore_buffer);
+    try {
+      from_json(trainer_state, state);
+    } catch (const json::exception& error) {
+      throw UserError(fmt::format("checkpoint {}: the trainer section of agent.json is unusable ({})",
+                                  (checkpoints / "latest").string(), error.what()));
+    }
     progress_rows = read_progress_rows(options.run_dir / "progress.csv", state.epoch);
+    guard.checkpoint_written(state.epoch);
   }
   write_progress(options.run_dir / "progress.csv", progress_rows);
   io::write_file_atomic(options.run_dir / "config.yaml", config::to_yaml(config));  // what this run really uses
@@ -187,6 +253,7 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
       // Collect: a new episode draws its reset seed and gSDE's exploration matrix.
       if (!episode_running) {
         const auto reset = env->reset(state.env_rng());
+        guard.check_values(at_env_step, "the reset observation", reset.observation);
         observation.assign(reset.observation.begin(), reset.observation.end());
         agent.observations().update(observation);
         agent.reset_exploration(state.explore_rng);
@@ -201,10 +268,13 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
         for (double& a : action) a = uniform_action(state.explore_rng);
       } else {
         agent.act(observation, action, /*deterministic=*/false, state.explore_rng);
+        guard.check_values(at_env_step, "the policy's action", action);
       }
       if (config.exploration.action_noise_std > 0.0)
         for (double& a : action) a = std::clamp(a + action_noise(state.explore_rng), -1.0, 1.0);
       const envs::StepResult result = env->step(action);
+      guard.check_reward(at_env_step, result.reward);
+      guard.check_values(at_env_step, "the observation", result.observation);
       next_observation.assign(result.observation.begin(), result.observation.end());
       episode_steps += 1;
       const bool truncated = result.truncated || (!result.terminated && episode_steps >= schedule.steps_per_trajectory);
@@ -239,6 +309,7 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
       for (std::int64_t u = 0; training && u < due; ++u) {
         buffer.sample(state.sample_rng, batch_view, agent.observations(), agent.rewards());
         const UpdateStats stats = agent.learner().update(learning_rate(config.sac.actor_lr), learning_rate(config.sac.critic_lr));
+        guard.check_update(state, stats);
         state.grad_steps += 1;
         epoch.updates += 1;
         epoch.alpha_sum += stats.alpha;
@@ -258,7 +329,8 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
     state.wall_s += epoch_wall_s;
     const double eval_return =
         eval_env ? evaluate_deterministic(agent, *eval_env, config.run.eval_episodes, schedule.steps_per_trajectory,
-                                          derive_seed(config.run.seed, 100 + static_cast<std::uint64_t>(state.epoch)))
+                                          derive_seed(config.run.seed, 100 + static_cast<std::uint64_t>(state.epoch)),
+                                          guard, state)
                  : kNaN;
     progress_rows.push_back(progress_row(state, epoch, epoch_wall_s, schedule.steps_per_epoch, eval_return));
     write_progress(options.run_dir / "progress.csv", progress_rows);
@@ -277,9 +349,12 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
     const double score = eval_env ? eval_return : mean_return;
     const bool improved = std::isfinite(score) && score > state.best_score;
     if (improved) state.best_score = score;
-    if (state.epoch % config.run.checkpoint_every_epochs == 0 || state.epoch == schedule.epochs) {
+    const bool checkpoint_due = state.epoch % config.run.checkpoint_every_epochs == 0 || state.epoch == schedule.epochs;
+    if (checkpoint_due || improved) guard.check_learner(state, agent.learner());
+    if (checkpoint_due) {
       save_checkpoint(checkpoints / "latest", agent, to_json(state), config.run.buffer_checkpoint ? &buffer : nullptr);
       export_deterministic_actor(agent, options.run_dir / "policy.pt");
+      guard.checkpoint_written(state.epoch);
     }
     if (improved) save_checkpoint(checkpoints / "best", agent, to_json(state), nullptr);
     if (std::isfinite(mean_return)) summary.last_mean_episode_return = mean_return;
