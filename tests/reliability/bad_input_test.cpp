@@ -7,6 +7,7 @@
 #include <torch/script.h>
 
 #include <functional>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct BadInput {
   std::function<void(const fs::path& ws)> prepare = {};
   std::string environment = "";   // VAR=value prefix, "{ws}" substituted too
 };
+
+// ctest lists cases by name rather than as raw bytes.
+void PrintTo(const BadInput& input, std::ostream* out) { *out << input.name; }
 
 std::string substitute(std::string text, const fs::path& ws) {
   for (std::size_t at; (at = text.find("{ws}")) != std::string::npos;) text.replace(at, 4, ws.string());
