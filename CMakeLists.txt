@@ -16,6 +16,7 @@ option(ETANK_BUILD_BENCH "Build the Google Benchmark benchmarks" ON)
 option(ETANK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ETANK_WERROR "Treat warnings as errors" OFF)
 option(ETANK_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; instruments every library)" OFF)
+option(ETANK_PRECOMPILE_TORCH "Precompile <torch/torch.h> once for the learner and its tests" ON)
 
 add_library(etank_warnings INTERFACE)
 target_compile_options(etank_warnings INTERFACE -Wall -Wextra)

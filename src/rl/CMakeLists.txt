@@ -24,3 +24,23 @@ add_library(etank_rl
   trainer.cpp)
 target_include_directories(etank_rl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_rl_data etank_tank etank_io etank_config fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
+
+# <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,
+# more than the file's own code). Precompiled once here and reused by the torch-heavy test and bench
+# targets, it cut the CPU time of building the learner and its tests under sanitizers from 664 s to 418 s.
+# With the precompiled header GCC 12 also reports -Wstringop-overflow and -Warray-bounds inside libstdc++'s
+# inlined std::string code (the false positives of GCC bugs 105651 and 105329's family): off for these
+# targets only, so that -Werror builds stay green.
+function(etank_use_torch_pch target)
+  if(ETANK_PRECOMPILE_TORCH)
+    if(target STREQUAL "etank_rl")
+      target_precompile_headers(etank_rl PRIVATE <torch/torch.h>)
+    else()
+      target_precompile_headers(${target} REUSE_FROM etank_rl)
+    endif()
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+    endif()
+  endif()
+endfunction()
+etank_use_torch_pch(etank_rl)

@@ -1,5 +1,7 @@
 #include "rl/networks.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "rl/distributions.hpp"
@@ -94,8 +96,8 @@ torch::Tensor ActorImpl::act(const torch::Tensor& observations, const torch::Ten
 
 TwinCriticImpl::TwinCriticImpl(std::vector<std::int64_t> sizes) {
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-    weights_.push_back(register_parameter("w" + std::to_string(l), torch::zeros({2, sizes[l], sizes[l + 1]})));
-    biases_.push_back(register_parameter("b" + std::to_string(l), torch::zeros({2, 1, sizes[l + 1]})));
+    weights_.push_back(register_parameter(fmt::format("w{}", l), torch::zeros({2, sizes[l], sizes[l + 1]})));
+    biases_.push_back(register_parameter(fmt::format("b{}", l), torch::zeros({2, 1, sizes[l + 1]})));
   }
 }
 
