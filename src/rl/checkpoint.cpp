@@ -2,7 +2,7 @@
 
 #include <caffe2/serialize/inline_container.h>
 #include <caffe2/serialize/read_adapter_interface.h>
-#include <torch/csrc/jit/serialization/import_read.h>
+#include <torch/csrc/jit/serialization/unpickler.h>
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -14,6 +14,9 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
@@ -79,20 +82,146 @@ class BoundedReader final : public caffe2::serialize::ReadAdapterInterface {
   const std::string& bytes_;
 };
 
-// What torch::pickle_load does (archive "data", no prefixes), with the bounded reader.
-c10::IValue pickle_load_bounded(const std::string& bytes) {
+// libtorch 1.13's Unpickler trusts its stream. A forged string length is allocated (and zeroed) before it is
+// read: a 10 kB learner.pt asked for ~4 GB (ASan: out-of-memory in Unpickler::readBytes, found by AFL++), a
+// forged memo id grows the memo table to that size, and an op on too short a stack or without a MARK
+// indexes past the unpickler's vectors. So the opcodes are walked first, as Python's unpickler would run
+// them: only those libtorch's unpickler knows, every argument inside the pickle, memo ids in sequence, and
+// each op finds the items it takes above the innermost MARK. A pickle that passes makes no allocation
+// larger than itself and no access outside the unpickler's stack.
+bool pickle_is_well_formed(std::string_view pickle) {
+  std::size_t at = 0, depth = 0, memo_size = 0;
+  std::vector<std::size_t> marks;
+  auto has = [&](std::size_t n) { return pickle.size() - at >= n; };
+  auto little_endian = [&](std::size_t n) {  // reads n argument bytes (has(n) checked by the caller)
+    std::uint64_t value = 0;
+    for (std::size_t i = 0; i < n; ++i) value |= std::uint64_t{static_cast<unsigned char>(pickle[at + i])} << (8 * i);
+    at += n;
+    return value;
+  };
+  auto items = [&] { return depth - (marks.empty() ? 0 : marks.back()); };  // above the innermost MARK
+  auto take = [&](std::size_t n) {  // an op pops n and pushes one
+    if (items() < n) return false;
+    depth = depth - n + 1;
+    return true;
+  };
+  // Pops to the innermost MARK and pushes `keep` (0 or 1) items; with keep 0 (APPENDS, SETITEMS) the
+  // container is the item below the MARK. `pairs`: keys and values (DICT, SETITEMS).
+  auto close_mark = [&](bool pairs, std::size_t keep) {
+    if (marks.empty() || (pairs && items() % 2 != 0) || (keep == 0 && marks.back() == 0)) return false;
+    depth = marks.back() + keep;
+    marks.pop_back();
+    return true;
+  };
+  auto line = [&] {  // GLOBAL's module and name lines
+    const std::size_t end = pickle.find('\n', at);
+    if (end == std::string_view::npos) return false;
+    at = end + 1;
+    return true;
+  };
+  if (pickle.size() < 2 || pickle[0] != '\x80') return false;  // PROTO
+  at = 2;
+  while (at < pickle.size()) {
+    const auto op = static_cast<unsigned char>(pickle[at++]);
+    bool ok = true;
+    switch (op) {
+      case '.': return depth == 1;  // STOP: one value
+      case '(': marks.push_back(depth); break;  // MARK
+      case ']': case ')': case '}': case 'N': case 0x88: case 0x89: ++depth; break;  // empties, None, bools
+      case 'K': case 'h': ok = has(1); at += 1; ++depth; break;                         // BININT1, BINGET
+      case 'M': ok = has(2); at += 2; ++depth; break;                                  // BININT2
+      case 'J': case 'j': ok = has(4); at += 4; ++depth; break;                         // BININT, LONG_BINGET
+      case 'G': ok = has(8); at += 8; ++depth; break;                                  // BINFLOAT
+      case 0x8a: ok = has(9) && pickle[at] == 8; at += 9; ++depth; break;               // LONG1 (8 bytes only)
+      case 'X': {                                                                      // BINUNICODE
+        ok = has(4);
+        if (!ok) break;
+        const std::uint64_t length = little_endian(4);
+        ok = has(length);
+        at += ok ? length : 0;
+        ++depth;
+        break;
+      }
+      case 'q': case 'r': {  // BINPUT, LONG_BINPUT: memoises the top item
+        const std::size_t width = op == 'q' ? 1 : 4;
+        ok = has(width) && items() >= 1;
+        if (!ok) break;
+        const std::uint64_t id = little_endian(width);
+        ok = id <= memo_size;
+        if (id == memo_size) ++memo_size;
+        break;
+      }
+      case 0x85: ok = take(1); break;  // TUPLE1
+      case 0x86: ok = take(2); break;  // TUPLE2
+      case 0x87: ok = take(3); break;  // TUPLE3
+      case 'Q': ok = take(1); break;   // BINPERSID
+      case 'R': case 'b': ok = items() >= 2; depth -= ok ? 1 : 0; break;  // REDUCE, BUILD
+      case 0x81: ok = items() >= 1; depth -= ok ? 1 : 0; break;           // NEWOBJ
+      case 'c': ok = line() && line(); ++depth; break;                    // GLOBAL
+      case 't': case 'l': ok = close_mark(false, 1); break;               // TUPLE, LIST
+      case 'd': ok = close_mark(true, 1); break;                          // DICT
+      case 'e': ok = close_mark(false, 0); break;                         // APPENDS (onto the list below)
+      case 'u': ok = close_mark(true, 0); break;                          // SETITEMS (into the dict below)
+      default: return false;  // an op libtorch's unpickler does not know
+    }
+    if (!ok || at > pickle.size()) return false;
+  }
+  return false;  // no STOP
+}
+
+// What torch::pickle_load does (archive "data", no prefixes: torch::jit::readArchiveAndTensors), through
+// the bounded reader, with the pickle checked first and each tensor's real stored bytes kept: the
+// unpickler sizes a storage from the element count the pickle states, not from the record behind it, so
+// a pickle that names a 4-byte record for a 48-byte tensor made copy_ read past the record.
+struct LoadedPickle {
+  c10::IValue value;
+  std::map<const void*, std::size_t> record_bytes;  // storage data -> bytes actually read for it
+};
+
+LoadedPickle pickle_load_checked(const std::string& bytes) {
   caffe2::serialize::PyTorchStreamReader reader(std::make_shared<BoundedReader>(bytes));
-  return torch::jit::readArchiveAndTensors("data", "", "", c10::nullopt, c10::nullopt, c10::nullopt, reader);
+  const auto [pickle_data, pickle_size] = reader.getRecord("data.pkl");
+  const std::string_view pickle(static_cast<const char*>(pickle_data.get()), pickle_size);
+  if (!pickle_is_well_formed(pickle)) throw std::invalid_argument("malformed pickle");
+  LoadedPickle loaded;
+  std::size_t position = 0;
+  auto read_pickle = [&](char* buffer, std::size_t n) -> std::size_t {
+    n = std::min(n, pickle.size() - position);
+    std::memcpy(buffer, pickle.data() + position, n);
+    position += n;
+    return n;
+  };
+  auto read_record = [&](const std::string& name) {
+    auto [data, size] = reader.getRecord("data/" + name);
+    loaded.record_bytes[data.get()] = size;
+    return std::move(data);
+  };
+  torch::jit::Unpickler unpickler(read_pickle, nullptr, nullptr, read_record, c10::nullopt);
+  unpickler.set_version(reader.version());
+  loaded.value = unpickler.parse_ivalue();
+  return loaded;
 }
 
 std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes, const fs::path& directory) {
+  const std::string unreadable =
+      fmt::format("checkpoint {}: learner.pt is not a readable tensor archive", directory.string());
   try {
-    const c10::IValue value = pickle_load_bounded(bytes);
+    const LoadedPickle loaded = pickle_load_checked(bytes);
     std::map<std::string, torch::Tensor> state;
-    for (const auto& entry : value.toGenericDict()) state[entry.key().toStringRef()] = entry.value().toTensor();
+    for (const auto& entry : loaded.value.toGenericDict()) {
+      const torch::Tensor tensor = entry.value().toTensor();
+      // The whole storage, not only the tensor's view of it, must lie in the bytes read for it. (The key is
+      // not named: a forged one may hold anything, a newline too.)
+      const auto record = loaded.record_bytes.find(tensor.storage().data());
+      if (record == loaded.record_bytes.end() || tensor.storage().nbytes() > record->second)
+        throw UserError(unreadable + " (a tensor claims more data than it stores)");
+      state[entry.key().toStringRef()] = tensor;
+    }
     return state;
+  } catch (const UserError&) {
+    throw;
   } catch (const std::exception&) {  // c10::Error, and std::out_of_range from the unpickler (found by fuzzing)
-    throw UserError(fmt::format("checkpoint {}: learner.pt is not a readable tensor archive", directory.string()));
+    throw UserError(unreadable);
   }
 }
 
