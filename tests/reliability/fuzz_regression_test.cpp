@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "fuzz/checkpoint_harness.hpp"
 #include "fuzz/checkpoint_mutations.hpp"
@@ -43,6 +45,33 @@ TEST(FuzzRegression, TrainConfigInputs) { EXPECT_GT(replay("train_config", fuzzi
 TEST(FuzzRegression, ForceFieldInputs) { EXPECT_GT(replay("force_field", fuzzing::check_force_field_input), 0); }
 TEST(FuzzRegression, PolicySpecInputs) { EXPECT_GT(replay("policy_spec", fuzzing::check_policy_spec_input), 0); }
 TEST(FuzzRegression, CheckpointInputs) { EXPECT_GT(replay("checkpoint", fuzzing::check_checkpoint_input), 0); }
+
+// The one-line refusal a saved checkpoint crasher gets ("" if it loads).
+std::string checkpoint_refusal(const std::string& regression) {
+  const std::string input = read_text(fs::path(ETANK_SOURCE_DIR) / "fuzz/regressions/checkpoint" / regression);
+  auto& h = fuzzing::CheckpointHarness::instance();
+  const std::vector<std::string_view> parts = fuzzing::split_checkpoint_parts(input);
+  for (const char* name : fuzzing::kCheckpointPartFiles) fs::remove(h.directory / name);
+  for (std::size_t i = 0; i < parts.size(); ++i) fuzzing::write_bytes(h.directory / fuzzing::kCheckpointPartFiles[i], parts[i]);
+  fuzzing::write_bytes(h.directory / "manifest.json", fuzzing::matching_manifest(parts));
+  try {
+    rl::load_checkpoint(h.directory, h.agent, &h.buffer);
+  } catch (const UserError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// Refused is not enough for these: each must be refused by the check that was added for it.
+TEST(FuzzRegression, ForgedCheckpointsAreRefusedForTheirReason) {
+  EXPECT_NE(checkpoint_refusal("tensor_names_a_smaller_record").find("a tensor claims more data than it stores"),
+            std::string::npos);
+  for (const char* forged : {"afl_unpickler_memo_id_0x712273640", "afl_unpickler_string_length_0xb4000002",
+                             "afl_unpickler_string_length_0xffffff0e"}) {
+    EXPECT_NE(checkpoint_refusal(forged).find("learner.pt is not a readable tensor archive"), std::string::npos)
+        << forged;
+  }
+}
 
 TEST(FuzzRegression, RealCheckpointLoadsThroughTheHarness) {
   // The seed itself must load: otherwise every mutation below would stop at the first check.
