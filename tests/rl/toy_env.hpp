@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "config/train_config.hpp"
 #include "envs/env.hpp"
 
 namespace etank::testing_support {
@@ -54,5 +55,25 @@ class ToyEnv final : public envs::Env {
   int steps_ = 0;
   double observation_[1] = {0.0};
 };
+
+// A small SAC schedule for ToyEnv: 200 steps per epoch, 100 of warm-up, 100 updates per epoch, two
+// evaluation episodes after each epoch.
+inline config::TrainConfig toy_train_config(int epochs) {
+  config::TrainConfig c;
+  c.env.name = "toy";
+  c.sac.hidden_layers = {32, 32};
+  c.sac.batch_size = 32;
+  c.sac.buffer_capacity = 5000;
+  c.sac.actor_lr = 3e-3;
+  c.sac.critic_lr = 3e-3;
+  c.schedule.epochs = epochs;
+  c.schedule.steps_per_epoch = 200;
+  c.schedule.steps_per_trajectory = 20;
+  c.schedule.steps_before_training = 100;
+  c.schedule.gradient_steps = 100;
+  c.run.seed = 3;
+  c.run.eval_episodes = 2;
+  return c;
+}
 
 }  // namespace etank::testing_support

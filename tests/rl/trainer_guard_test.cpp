@@ -56,18 +56,9 @@ class PoisonedToyEnv final : public envs::Env {
   double observation_ = 0.0;
 };
 
+// Without evaluation episodes: the poisoned environment is made for training only.
 config::TrainConfig guard_config(int epochs) {
-  config::TrainConfig c;
-  c.env.name = "toy";
-  c.sac.hidden_layers = {16, 16};
-  c.sac.batch_size = 32;
-  c.sac.buffer_capacity = 2000;
-  c.schedule.epochs = epochs;
-  c.schedule.steps_per_epoch = 200;
-  c.schedule.steps_per_trajectory = 20;
-  c.schedule.steps_before_training = 100;
-  c.schedule.gradient_steps = 50;
-  c.run.seed = 5;
+  config::TrainConfig c = testing_support::toy_train_config(epochs);
   c.run.eval_episodes = 0;
   return c;
 }

@@ -15,24 +15,6 @@ namespace etank::rl {
 namespace {
 namespace fs = std::filesystem;
 
-config::TrainConfig toy_config(int epochs) {
-  config::TrainConfig c;
-  c.env.name = "toy";
-  c.sac.hidden_layers = {32, 32};
-  c.sac.batch_size = 32;
-  c.sac.buffer_capacity = 5000;
-  c.sac.actor_lr = 3e-3;
-  c.sac.critic_lr = 3e-3;
-  c.schedule.epochs = epochs;
-  c.schedule.steps_per_epoch = 200;
-  c.schedule.steps_per_trajectory = 20;
-  c.schedule.steps_before_training = 100;
-  c.schedule.gradient_steps = 100;
-  c.run.seed = 3;
-  c.run.eval_episodes = 2;
-  return c;
-}
-
 class TrainerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -56,8 +38,8 @@ class TrainerTest : public ::testing::Test {
 };
 
 TEST_F(TrainerTest, SameSeedSameProgressWallClockAside) {
-  run(toy_config(3), "a");
-  run(toy_config(3), "b");
+  run(testing_support::toy_train_config(3), "a");
+  run(testing_support::toy_train_config(3), "b");
   const io::CsvTable a = progress("a"), b = progress("b");
   ASSERT_EQ(a.rows.size(), 3u);
   ASSERT_EQ(a.header, b.header);
@@ -66,14 +48,14 @@ TEST_F(TrainerTest, SameSeedSameProgressWallClockAside) {
     const std::size_t c = a.column(column);
     for (std::size_t r = 0; r < a.rows.size(); ++r) EXPECT_EQ(a.rows[r][c], b.rows[r][c]) << column << " row " << r;
   }
-  config::TrainConfig other = toy_config(3);
+  config::TrainConfig other = testing_support::toy_train_config(3);
   other.run.seed = 4;
   run(other, "c");
   EXPECT_NE(progress("c").rows[2][a.column("critic_loss")], a.rows[2][a.column("critic_loss")]);
 }
 
 TEST_F(TrainerTest, ScheduleAndOutputs) {
-  const TrainSummary summary = run(toy_config(2), "s");
+  const TrainSummary summary = run(testing_support::toy_train_config(2), "s");
   const io::CsvTable table = progress("s");
   for (const char* column : {"epoch", "env_steps", "grad_steps", "wall_s", "epoch_return", "mean_episode_return",
                              "episodes", "epoch_energy_spent", "mean_episode_energy", "depletions", "alpha",
@@ -94,8 +76,8 @@ TEST_F(TrainerTest, ScheduleAndOutputs) {
 }
 
 TEST_F(TrainerTest, ResumeContinuesTheEpochCount) {
-  run(toy_config(2), "r");
-  const TrainSummary resumed = run(toy_config(4), "r", /*resume=*/true);
+  run(testing_support::toy_train_config(2), "r");
+  const TrainSummary resumed = run(testing_support::toy_train_config(4), "r", /*resume=*/true);
   EXPECT_EQ(resumed.epochs_done, 4);
   EXPECT_EQ(resumed.env_steps, 800);
   EXPECT_EQ(resumed.grad_steps, 351);
@@ -107,15 +89,15 @@ TEST_F(TrainerTest, ResumeContinuesTheEpochCount) {
 }
 
 TEST_F(TrainerTest, ResumeBeforeTheFirstCheckpointStartsOver) {
-  const TrainSummary summary = run(toy_config(2), "empty", /*resume=*/true);
+  const TrainSummary summary = run(testing_support::toy_train_config(2), "empty", /*resume=*/true);
   EXPECT_EQ(summary.epochs_done, 2);
   EXPECT_EQ(progress("empty").rows.size(), 2u);
 }
 
 TEST_F(TrainerTest, ResumeFromACorruptCheckpointIsAUserError) {
-  run(toy_config(1), "bad");
+  run(testing_support::toy_train_config(1), "bad");
   fs::resize_file(root_ / "bad" / "checkpoints" / "latest" / "agent.json", 3);
-  EXPECT_THROW(run(toy_config(2), "bad", /*resume=*/true), UserError);
+  EXPECT_THROW(run(testing_support::toy_train_config(2), "bad", /*resume=*/true), UserError);
 }
 
 }  // namespace
