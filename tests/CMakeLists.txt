@@ -14,6 +14,7 @@ function(etank_add_test name)
 endfunction()
 
 add_subdirectory(tank)
+add_subdirectory(io)
 add_subdirectory(cli)
 if(TARGET etank_experiments)
   add_subdirectory(experiments)

@@ -7,6 +7,7 @@
 #include <string>
 #include <system_error>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 
 namespace etank::io {
@@ -58,9 +59,11 @@ void StagedOutputDir::commit() {
     fs::remove_all(destination_, error);
     if (error) throw UserError("cannot replace " + destination_.string() + ": " + error.message());
   }
+  sync_directory(staging_);
   fs::rename(staging_, destination_, error);
   if (error) throw UserError("cannot move results into " + destination_.string() + ": " + error.message());
   committed_ = true;
+  sync_directory(destination_.parent_path());
 }
 
 }  // namespace etank::io

@@ -1,0 +1,3 @@
+etank_add_test(io_test
+  SOURCES atomic_file_test.cpp
+  LIBS etank_io)
