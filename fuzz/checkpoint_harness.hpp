@@ -107,14 +107,19 @@ inline std::string checkpoint_seed_input() {
   return seed;
 }
 
-inline void check_checkpoint_input(std::string_view input) {
+// Writes the input's parts as a checkpoint directory and loads it (UserError if it is refused).
+inline void load_checkpoint_input(std::string_view input) {
   CheckpointHarness& h = CheckpointHarness::instance();
   const std::vector<std::string_view> parts = split_checkpoint_parts(input);
   for (const char* name : kCheckpointPartFiles) std::filesystem::remove(h.directory / name);
   for (std::size_t i = 0; i < parts.size(); ++i) write_bytes(h.directory / kCheckpointPartFiles[i], parts[i]);
   if (parts.size() < kCheckpointPartFiles.size())
     write_bytes(h.directory / "manifest.json", matching_manifest(parts));
-  expect_success_or_user_error([&] { rl::load_checkpoint(h.directory, h.agent, &h.buffer); });
+  rl::load_checkpoint(h.directory, h.agent, &h.buffer);
+}
+
+inline void check_checkpoint_input(std::string_view input) {
+  expect_success_or_user_error([&] { load_checkpoint_input(input); });
 }
 
 }  // namespace etank::fuzzing

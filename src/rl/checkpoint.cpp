@@ -231,7 +231,6 @@ std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes
 // is removed afterwards (a kill before that leaves a stale staging directory the next save clears).
 void swap_in(const fs::path& staging, const fs::path& destination) {
   std::error_code error;
-  io::sync_directory(staging);  // its files were synced as they were written
   if (fs::exists(destination)) {
     if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, destination.c_str(), RENAME_EXCHANGE) != 0)
       throw UserError(fmt::format("checkpoint {}: cannot swap the new one in: {}", destination.string(),

@@ -7,8 +7,6 @@
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "fuzz/checkpoint_harness.hpp"
 #include "fuzz/checkpoint_mutations.hpp"
@@ -49,13 +47,8 @@ TEST(FuzzRegression, CheckpointInputs) { EXPECT_GT(replay("checkpoint", fuzzing:
 // The one-line refusal a saved checkpoint crasher gets ("" if it loads).
 std::string checkpoint_refusal(const std::string& regression) {
   const std::string input = read_text(fs::path(ETANK_SOURCE_DIR) / "fuzz/regressions/checkpoint" / regression);
-  auto& h = fuzzing::CheckpointHarness::instance();
-  const std::vector<std::string_view> parts = fuzzing::split_checkpoint_parts(input);
-  for (const char* name : fuzzing::kCheckpointPartFiles) fs::remove(h.directory / name);
-  for (std::size_t i = 0; i < parts.size(); ++i) fuzzing::write_bytes(h.directory / fuzzing::kCheckpointPartFiles[i], parts[i]);
-  fuzzing::write_bytes(h.directory / "manifest.json", fuzzing::matching_manifest(parts));
   try {
-    rl::load_checkpoint(h.directory, h.agent, &h.buffer);
+    fuzzing::load_checkpoint_input(input);
   } catch (const UserError& error) {
     return error.what();
   }
