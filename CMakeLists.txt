@@ -38,6 +38,34 @@ if(ETANK_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# MuJoCo, found once here (the runtime installs its handlers; sim/ simulates with it).
+find_package(mujoco REQUIRED)
+set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)
+# Debian's libmujoco-dev exports /usr/include/libqhull_r/ as an include directory without depending on the
+# qhull headers (MuJoCo's public headers do not need them); CMake refuses non-existent imported paths, so
+# keep only the directories that exist.
+get_target_property(etank_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+if(etank_mujoco_includes)
+  set(etank_mujoco_existing_includes "")
+  foreach(dir IN LISTS etank_mujoco_includes)
+    if(EXISTS "${dir}")
+      list(APPEND etank_mujoco_existing_includes "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${etank_mujoco_existing_includes}")
+endif()
+
+# libtorch, found once here: its imported targets are directory-local unless promoted, and the runtime, learner,
+# tests and benchmarks all link them.
+if(ETANK_WITH_RL)
+  find_package(Torch REQUIRED)
+  foreach(torch_target torch torch_cpu torch_library torch_cpu_library c10)
+    if(TARGET ${torch_target})
+      set_target_properties(${torch_target} PROPERTIES IMPORTED_GLOBAL TRUE)
+    endif()
+  endforeach()
+endif()
+
 # Where the MJCF assets are found at run time (overridable with ETANK_ASSETS).
 set(ETANK_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 

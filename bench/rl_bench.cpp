@@ -14,7 +14,7 @@
 #include "rl/agent.hpp"
 #include "rl/replay_buffer.hpp"
 #include "rl/sac_reference.hpp"
-#include "rl/threads.hpp"
+#include "runtime/blas.hpp"
 #ifdef ETANK_BENCH_WITH_SIM
 #include "envs/registry.hpp"
 #endif
@@ -39,7 +39,7 @@ void fill_batch(rl::SacBatch& batch) {
 }
 
 void SacUpdate(benchmark::State& state) {
-  rl::set_math_threads(static_cast<int>(state.range(0)));
+  runtime::set_blas_threads(static_cast<int>(state.range(0)));
   rl::SacAgent agent(pendulum_config(), 3, 1, 0);
   fill_batch(agent.learner().batch());
   for (auto _ : state) benchmark::DoNotOptimize(agent.learner().update(1e-4, 1e-4));
@@ -47,7 +47,7 @@ void SacUpdate(benchmark::State& state) {
 BENCHMARK(SacUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void ReferenceUpdate(benchmark::State& state) {
-  rl::set_math_threads(static_cast<int>(state.range(0)));
+  runtime::set_blas_threads(static_cast<int>(state.range(0)));
   rl::SacAgent agent(pendulum_config(), 3, 1, 0);
   fill_batch(agent.learner().batch());
   rl::ReferenceSac reference(agent.learner());
@@ -74,7 +74,7 @@ BENCHMARK(ActorLatency)->Unit(benchmark::kMicrosecond);
 
 #ifdef ETANK_BENCH_WITH_SIM
 void run_steps(benchmark::State& state, bool with_update) {
-  rl::set_math_threads(static_cast<int>(state.range(0)));
+  runtime::set_blas_threads(static_cast<int>(state.range(0)));
   const config::TrainConfig config = pendulum_config();
   auto env = envs::make_env(envs::EnvConfig{});
   rl::SacAgent agent(config, 3, 1, 0);

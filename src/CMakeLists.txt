@@ -7,6 +7,7 @@
 add_subdirectory(tank)
 add_subdirectory(io)
 add_subdirectory(config)
+add_subdirectory(runtime)
 if(ETANK_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()

@@ -3,11 +3,20 @@ find_package(rapidcheck REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
+# The main of test binaries that run MuJoCo or torch: it initialises the process as the CLI does.
+add_library(etank_test_main STATIC support/test_main.cpp)
+target_link_libraries(etank_test_main PUBLIC etank_runtime GTest::gtest PRIVATE etank_warnings)
+
 # etank_add_test(NAME SOURCES... LIBS ...): one gtest binary, its tests discovered into CTest.
 function(etank_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main etank_warnings)
+  if(ARG_LIBS MATCHES "etank_(sim|rl|experiments|runtime)")
+    set(test_main etank_test_main)
+  else()
+    set(test_main GTest::gtest_main)
+  endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ${test_main} GTest::gtest etank_warnings)
   target_compile_definitions(${name} PRIVATE ETANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               ETANK_BINARY="$<TARGET_FILE:etank>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}")

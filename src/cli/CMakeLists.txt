@@ -12,7 +12,7 @@ set(ETANK_CLI_SOURCES
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
                                  ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-target_link_libraries(etank PRIVATE etank_tank etank_io etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
+target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
 # `etank train` needs the libtorch learner.
 if(TARGET etank_rl)
   target_sources(etank PRIVATE train_command.cpp)

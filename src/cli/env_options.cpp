@@ -8,6 +8,7 @@
 
 #include "io/error.hpp"
 #include "wrappers/force_field.hpp"
+#include "wrappers/periodic_force_field.hpp"
 
 namespace etank::cli {
 
@@ -29,6 +30,9 @@ void add_env_options(CLI::App& command, EnvOptions& options) {
   command.add_option("--force", options.force,
                      "Constant external force on a body, world frame [N], from agent step STEP on: "
                      "BODY:FX,FY,FZ[@STEP]");
+  command.add_option("--force-periodic", options.periodic_force,
+                     "Periodic external force on a body, world frame: F(t) = (FX,FY,FZ)·sin(2π·HZ·t) [N]: "
+                     "BODY:FX,FY,FZ~HZ");
   command
       .add_option("--passivity-tol", options.passivity_tolerance_j,
                   "Residual above which a step counts as a passivity violation [J]")
@@ -38,7 +42,11 @@ void add_env_options(CLI::App& command, EnvOptions& options) {
 envs::EnvConfig to_env_config(const EnvOptions& options) {
   envs::EnvConfig config;
   config.name = options.env;
-  config.tank_mode = envs::parse_tank_mode(options.tank_mode);
+  try {
+    config.tank_mode = tank::parse_tank_mode(options.tank_mode);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(fmt::format("--tank: {}", error.what()));
+  }
   try {
     config.tank.rule = tank::parse_update_rule(options.tank_rule);
   } catch (const std::invalid_argument& error) {
@@ -53,6 +61,7 @@ envs::EnvConfig to_env_config(const EnvOptions& options) {
     throw UserError(fmt::format("--tank-init/--tank-threshold/--tank-max: {}", error.what()));
   }
   if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
+  if (options.periodic_force) config.periodic_force = wrappers::parse_periodic_force(*options.periodic_force);
   if (!std::isfinite(options.passivity_tolerance_j) || options.passivity_tolerance_j < 0.0) {
     throw UserError(
         fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
@@ -72,6 +81,7 @@ nlohmann::json to_json(const EnvOptions& options) {
   };
   json["tank_max_j"] = options.tank_max_j ? nlohmann::json(*options.tank_max_j) : nlohmann::json(nullptr);
   json["force"] = options.force ? nlohmann::json(*options.force) : nlohmann::json(nullptr);
+  json["force_periodic"] = options.periodic_force ? nlohmann::json(*options.periodic_force) : nlohmann::json(nullptr);
   return json;
 }
 

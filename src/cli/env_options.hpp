@@ -22,6 +22,7 @@ struct EnvOptions {
   std::string tank_rule = "no_refill";
   std::optional<double> tank_max_j;
   std::optional<std::string> force;
+  std::optional<std::string> periodic_force;
   double passivity_tolerance_j = 1e-6;
 };
 

@@ -8,12 +8,19 @@
 
 #include "cli/commands.hpp"
 #include "io/error.hpp"
+#include "runtime/process.hpp"
 
 #ifndef ETANK_VERSION
 #define ETANK_VERSION "unknown"
 #endif
 
 int main(int argc, char** argv) {
+  try {
+    etank::runtime::initialize_process();
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "etank: internal error: %s\n", error.what());
+    return 3;
+  }
   CLI::App app{"etank — virtual energy tanks for passive reinforcement learning in robotics"};
   app.set_version_flag("--version", std::string("etank ") + ETANK_VERSION);
   app.require_subcommand(1);

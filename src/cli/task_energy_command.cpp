@@ -12,6 +12,7 @@
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
+#include "runtime/platform.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
@@ -70,6 +71,7 @@ void run_task_energy(TaskEnergyOptions o) {
       {"mean_j", estimator.mean_j()},
       {"p95_j", estimator.p95_j()},
       {"recommended_initial_energy_j", tank::initial_energy_above(e_star, o.margin)},
+      {"platform", runtime::describe_platform()},
   };
   std::ostringstream episodes_csv;
   experiments::write_episodes_csv(episodes_csv, result);

@@ -2,7 +2,7 @@
 // training" when the mode gates), into a run directory that can be resumed.
 //   etank train --config configs/pendulum.yaml --out runs/NAME [--seed S] [--threads T] [--set k=v ...]
 //               [--tank MODE --tank-init E ...] [--no-buffer-checkpoint]
-//   etank train --resume runs/NAME [--threads T] [--set schedule.epochs=N]
+//   etank train --resume runs/NAME [--threads T] [--set schedule.training_episodes=N]
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -18,7 +18,8 @@
 #include "envs/registry.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
-#include "rl/threads.hpp"
+#include "runtime/blas.hpp"
+#include "rl/run_files.hpp"
 #include "rl/trainer.hpp"
 
 namespace etank::cli {
@@ -36,45 +37,63 @@ struct TrainCommandOptions {
 
 bool given(CLI::App* command, const std::string& flag) { return command->get_option(flag)->count() > 0; }
 
-// The config file (or the resumed run's config) with --set, then the explicit flags on top.
-config::TrainConfig resolve_config(const TrainCommandOptions& o, CLI::App* command) {
-  config::TrainConfig c;
-  if (!o.resume.empty()) {
-    const fs::path saved_path = fs::path(o.resume) / "config.yaml";
-    if (!fs::exists(saved_path) || !fs::is_directory(fs::path(o.resume) / "checkpoints"))
-      throw UserError(fmt::format("--resume {}: not a training run directory (no config.yaml and checkpoints/)", o.resume));
-    const config::TrainConfig saved = config::load_train_config(saved_path.string());
-    c = o.config_path.empty() ? config::load_train_config(saved_path.string(), o.overrides)
-                              : config::load_train_config(o.config_path, o.overrides);
-    if (!o.seed) c.run.seed = saved.run.seed;
-    if (!given(command, "--tank")) c.tank = saved.tank;
-    const std::string incompatible = config::resume_incompatibility(saved, c);
-    if (!incompatible.empty()) throw UserError(fmt::format("cannot resume {}: {}", o.resume, incompatible));
-  } else {
-    if (o.config_path.empty()) throw UserError("--config FILE is required (or --resume RUN_DIR)");
-    if (o.out.empty()) throw UserError("--out DIR is required (the run directory to create)");
-    c = config::load_train_config(o.config_path, o.overrides);
+// The flags that set something a run records in its config.yaml (all but --threads and --resume itself).
+const std::vector<std::string> kSettingFlags = {"--config", "--out",       "--seed",           "--env",
+                                                "--tank",   "--tank-init", "--tank-threshold", "--tank-rule",
+                                                "--tank-max", "--force",   "--force-periodic", "--passivity-tol",
+                                                "--no-buffer-checkpoint"};
+
+// A resumed run continues exactly as recorded. The one change accepted is more training episodes, given as
+// --set schedule.training_episodes=N; everything else would change the run behind its record.
+config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* command) {
+  for (const std::string& flag : kSettingFlags) {
+    if (given(command, flag))
+      throw UserError(fmt::format("--resume continues {} exactly as recorded in its config.yaml, so {} cannot "
+                                  "change it; start a new run with --out to train differently (with --resume only "
+                                  "--threads and --set schedule.training_episodes=N are accepted)",
+                                  o.resume, flag));
   }
+  for (const std::string& assignment : o.overrides) {
+    if (!assignment.starts_with("schedule.training_episodes="))
+      throw UserError(fmt::format("--resume {}: --set {} would change the recorded run; only "
+                                  "--set schedule.training_episodes=N (to train longer) is accepted",
+                                  o.resume, assignment));
+  }
+  const fs::path saved_path = fs::path(o.resume) / rl::kRunConfigFile;
+  if (!fs::exists(saved_path) || !fs::is_directory(fs::path(o.resume) / "checkpoints"))
+    throw UserError(fmt::format("--resume {}: not a training run directory (no config.yaml and checkpoints/)", o.resume));
+  const config::TrainConfig saved = config::load_train_config(saved_path.string());
+  config::TrainConfig c = config::load_train_config(saved_path.string(), o.overrides);
+  if (o.threads) c.run.threads = *o.threads;
+  const std::string incompatible = config::resume_incompatibility(saved, c);
+  if (!incompatible.empty()) throw UserError(fmt::format("cannot resume {}: {}", o.resume, incompatible));
+  if (c.schedule.training_episodes != saved.schedule.training_episodes)
+    fmt::print("extending {} from {} to {} training episodes\n", o.resume, saved.schedule.training_episodes,
+               c.schedule.training_episodes);
+  return c;
+}
+
+// The config file with --set, then the explicit flags on top: the whole run, environment included.
+config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* command) {
+  if (o.config_path.empty()) throw UserError("--config FILE is required (or --resume RUN_DIR)");
+  if (o.out.empty()) throw UserError("--out DIR is required (the run directory to create)");
+  config::TrainConfig c = config::load_train_config(o.config_path, o.overrides);
   if (o.seed) c.run.seed = *o.seed;
   if (o.threads) c.run.threads = *o.threads;
   if (o.no_buffer_checkpoint) c.run.buffer_checkpoint = false;
   if (given(command, "--env")) c.env.name = o.env.env;
-  if (given(command, "--tank")) c.tank.mode = o.env.tank_mode;
+  if (given(command, "--force")) c.env.force = o.env.force;
+  if (given(command, "--force-periodic")) c.env.periodic_force = o.env.periodic_force;
+  if (given(command, "--passivity-tol")) c.env.passivity_tolerance_j = o.env.passivity_tolerance_j;
+  // The tank flags are checked by the same conversion `etank evaluate` uses, then taken over.
+  const envs::EnvConfig flags = to_env_config(o.env);
+  if (given(command, "--tank")) c.tank.mode = flags.tank_mode;
   if (given(command, "--tank-init")) c.tank.initial_energy_j = o.env.tank_init_j;
   if (given(command, "--tank-threshold")) c.tank.threshold_j = o.env.tank_threshold_j;
-  if (given(command, "--tank-rule")) c.tank.rule = o.env.tank_rule;
+  if (given(command, "--tank-rule")) c.tank.rule = flags.tank.rule;
+  if (given(command, "--tank-max")) c.tank.max_energy_j = o.env.tank_max_j;
   config::validate(c);
   return c;
-}
-
-envs::EnvConfig env_config_for(const config::TrainConfig& c, const EnvOptions& flags) {
-  EnvOptions options = flags;  // --force, --tank-max, --passivity-tol come from the flags only
-  options.env = c.env.name;
-  options.tank_mode = c.tank.mode;
-  options.tank_init_j = c.tank.initial_energy_j;
-  options.tank_threshold_j = c.tank.threshold_j;
-  options.tank_rule = c.tank.rule;
-  return to_env_config(options);
 }
 
 void run_train(const TrainCommandOptions& o, CLI::App* command) {
@@ -82,11 +101,11 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
     throw UserError("--out and --resume name different directories; --resume continues in place");
   if (o.threads && (*o.threads < 0 || *o.threads > 256))
     throw UserError(fmt::format("--threads {} must be in [0, 256] (0: as OPENBLAS_NUM_THREADS)", *o.threads));
-  const config::TrainConfig config = resolve_config(o, command);
-  const envs::EnvConfig env_config = env_config_for(config, o.env);
-  envs::make_env(env_config);  // refuse a bad environment before anything is written
-
   const bool resume = !o.resume.empty();
+  const config::TrainConfig config = resume ? resumed_config(o, command) : new_run_config(o, command);
+  // Refuse a bad environment before anything is written.
+  envs::make_env(envs::env_config_of(config, config.schedule.training_episode_steps));
+
   const fs::path run_dir = resume ? fs::path(o.resume) : fs::path(o.out);
   if (!resume) {
     if (io::directory_has_entries(run_dir))
@@ -95,16 +114,24 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
     fs::create_directories(run_dir / "checkpoints", error);
     if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", o.out, error.message()));
   }
-  rl::set_math_threads(config.run.threads);
+  if (config.run.threads > 0) runtime::set_blas_threads(config.run.threads);
   rl::TrainOptions options;
   options.run_dir = run_dir;
   options.resume = resume;
-  options.make_env = [env_config] { return envs::make_env(env_config); };
+  options.make_env = [config](int max_episode_steps) {
+    return envs::make_env(envs::env_config_of(config, max_episode_steps));
+  };
   options.log = &std::cout;
   options.progress_bar = ::isatty(::fileno(stdout)) != 0;
   const rl::TrainSummary summary = rl::train(config, options);
-  fmt::print("trained {} epochs ({} env steps, {} gradient steps) into {}\n", summary.epochs_done, summary.env_steps,
-             summary.grad_steps, run_dir.string());
+  if (summary.already_complete) {
+    fmt::print("{} is already complete ({} of {} training episodes); nothing to do (to train longer: --resume {} "
+               "--set schedule.training_episodes=N)\n",
+               run_dir.string(), summary.epochs_done, summary.epochs_total, run_dir.string());
+    return;
+  }
+  fmt::print("trained {} of {} epochs ({} env steps, {} gradient steps) into {}\n", summary.epochs_done,
+             summary.epochs_total, summary.env_steps, summary.grad_steps, run_dir.string());
 }
 
 }  // namespace

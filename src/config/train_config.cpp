@@ -7,6 +7,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
+#include <optional>
+#include <type_traits>
+#include <utility>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -21,12 +25,17 @@ template <class Config, class Visitor>
 void visit_fields(Config& c, Visitor& v) {
   v.section("env");
   v.field("name", c.env.name);
+  v.field("force", c.env.force);
+  v.field("periodic_force", c.env.periodic_force);
+  v.field("passivity_tolerance_j", c.env.passivity_tolerance_j);
   v.section("tank");
   v.field("mode", c.tank.mode);
   v.field("initial_energy_j", c.tank.initial_energy_j);
   v.field("threshold_j", c.tank.threshold_j);
   v.field("rule", c.tank.rule);
+  v.field("max_energy_j", c.tank.max_energy_j);
   v.section("sac");
+  v.field("learner", c.sac.learner);
   v.field("actor_lr", c.sac.actor_lr);
   v.field("critic_lr", c.sac.critic_lr);
   v.field("lr_schedule", c.sac.lr_schedule);
@@ -40,17 +49,24 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("target_entropy_auto", c.sac.target_entropy_auto);
   v.field("target_entropy", c.sac.target_entropy);
   v.section("schedule");
-  v.field("epochs", c.schedule.epochs);
-  v.field("steps_per_epoch", c.schedule.steps_per_epoch);
-  v.field("steps_per_trajectory", c.schedule.steps_per_trajectory);
-  v.field("steps_before_training", c.schedule.steps_before_training);
+  v.field("training_episodes", c.schedule.training_episodes);
+  v.field("training_episode_steps", c.schedule.training_episode_steps);
+  v.field("learning_starts", c.schedule.learning_starts);
+  v.field("train_freq", c.schedule.train_freq);
   v.field("gradient_steps", c.schedule.gradient_steps);
+  v.field("update_order", c.schedule.update_order);
+  v.section("evaluation");
+  v.field("every_episodes", c.evaluation.every_episodes);
+  v.field("episodes", c.evaluation.episodes);
+  v.field("episode_steps", c.evaluation.episode_steps);
+  v.field("policy", c.evaluation.policy);
   v.section("exploration");
   v.field("mode", c.exploration.mode);
   v.field("log_std_init", c.exploration.log_std_init);
   v.field("full_std", c.exploration.full_std);
   v.field("use_expln", c.exploration.use_expln);
   v.field("learn_features", c.exploration.learn_features);
+  v.field("sde_resample", c.exploration.sde_resample);
   v.field("warmup", c.exploration.warmup);
   v.field("action_noise_std", c.exploration.action_noise_std);
   v.section("normalization");
@@ -63,9 +79,82 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("threads", c.run.threads);
   v.field("checkpoint_every_epochs", c.run.checkpoint_every_epochs);
   v.field("buffer_checkpoint", c.run.buffer_checkpoint);
-  v.field("eval_episodes", c.run.eval_episodes);
   v.done();
 }
+
+// Keys of the schedule before it followed the authors' (SB3) semantics: refused, naming what replaced them,
+// because reading them with a new meaning would change a run silently.
+struct ReplacedKey {
+  const char* section;
+  const char* key;
+  const char* replacement;
+};
+constexpr std::array<ReplacedKey, 6> kReplacedKeys = {{
+    {"schedule", "epochs", "schedule.training_episodes (an epoch is one training episode)"},
+    {"schedule", "steps_per_epoch", "schedule.training_episode_steps (the length of a training episode)"},
+    {"schedule", "steps_per_trajectory",
+     "schedule.train_freq (env steps collected per rollout; the episode length is schedule.training_episode_steps "
+     "and evaluation.episode_steps)"},
+    {"schedule", "steps_before_training", "schedule.learning_starts"},
+    {"run", "eval_episodes", "evaluation.episodes (and evaluation.every_episodes)"},
+    {"run", "eval_every", "evaluation.every_episodes"},
+}};
+
+// Every enum of the configuration with its names: read, written and listed in errors from one table each.
+template <class E, std::size_t N>
+using NameTable = std::array<std::pair<E, std::string_view>, N>;
+
+constexpr NameTable<ExplorationMode, 2> names_table(ExplorationMode) {
+  return {{{ExplorationMode::gsde, "gsde"}, {ExplorationMode::gaussian, "gaussian"}}};
+}
+constexpr NameTable<LrSchedule, 2> names_table(LrSchedule) {
+  return {{{LrSchedule::constant, "constant"}, {LrSchedule::linear, "linear"}}};
+}
+constexpr NameTable<Warmup, 2> names_table(Warmup) { return {{{Warmup::policy, "policy"}, {Warmup::random, "random"}}}; }
+constexpr NameTable<UpdateOrder, 2> names_table(UpdateOrder) {
+  return {{{UpdateOrder::after_rollout, "after_rollout"}, {UpdateOrder::interleaved, "interleaved"}}};
+}
+constexpr NameTable<SdeResample, 2> names_table(SdeResample) {
+  return {{{SdeResample::rollout, "rollout"}, {SdeResample::episode, "episode"}}};
+}
+constexpr NameTable<RunPolicy, 2> names_table(RunPolicy) { return {{{RunPolicy::best, "best"}, {RunPolicy::last, "last"}}}; }
+constexpr NameTable<LearnerKind, 2> names_table(LearnerKind) {
+  return {{{LearnerKind::autograd, "autograd"}, {LearnerKind::fused, "fused"}}};
+}
+// The tank's own enums keep their names in tank/ (dependency-free); the table is built from them.
+NameTable<tank::TankMode, tank::kTankModes.size()> names_table(tank::TankMode) {
+  NameTable<tank::TankMode, tank::kTankModes.size()> table{};
+  for (std::size_t i = 0; i < table.size(); ++i) table[i] = {tank::kTankModes[i], tank::to_string(tank::kTankModes[i])};
+  return table;
+}
+NameTable<tank::UpdateRule, 2> names_table(tank::UpdateRule) {
+  return {{{tank::UpdateRule::no_refill, tank::to_string(tank::UpdateRule::no_refill)},
+           {tank::UpdateRule::exact, tank::to_string(tank::UpdateRule::exact)}}};
+}
+
+template <class E>
+std::string names_of() {
+  std::string names;
+  for (const auto& [value, name] : names_table(E{})) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
+}
+
+template <class E>
+std::optional<E> enum_from(std::string_view text) {
+  for (const auto& [value, name] : names_table(E{}))
+    if (name == text) return value;
+  return std::nullopt;
+}
+
+template <class E>
+std::string_view enum_text(E value) {
+  for (const auto& [entry, name] : names_table(E{}))
+    if (entry == value) return name;
+  return "?";
+}
+
+template <class T>
+constexpr bool is_config_enum = std::is_enum_v<T>;
 
 std::string scalar_text(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
@@ -97,6 +186,19 @@ class Reader {
     if (!value) return;
     read_value(key, value, out);
   }
+  template <class T>
+  void field(const std::string& key, std::optional<T>& out) {
+    keys_.push_back(key);
+    if (!node_ || !node_.IsMap()) return;
+    const YAML::Node value = node_[key];
+    if (!value || value.IsNull()) {
+      if (value) out.reset();
+      return;
+    }
+    T inner{};
+    read_value(key, value, inner);
+    out = inner;
+  }
 
   void done() {
     finish_section();
@@ -115,6 +217,13 @@ class Reader {
     fail(fmt::format("{}.{}: expected {}, got '{}'", section_, key, expected, scalar_text(value)));
   }
 
+  template <class E>
+    requires is_config_enum<E>
+  void read_value(const std::string& key, const YAML::Node& value, E& out) const {
+    const std::optional<E> parsed = value.IsScalar() ? enum_from<E>(value.Scalar()) : std::nullopt;
+    if (!parsed) fail(fmt::format("{}.{} = '{}': must be one of {}", section_, key, scalar_text(value), names_of<E>()));
+    out = *parsed;
+  }
   void read_value(const std::string& key, const YAML::Node& value, std::string& out) const {
     if (!value.IsScalar()) type_error(key, value, "a string");
     out = value.Scalar();
@@ -157,6 +266,12 @@ class Reader {
     if (section_.empty() || !node_ || !node_.IsMap()) return;
     for (const auto& entry : node_) {
       const std::string key = entry.first.as<std::string>();
+      for (const ReplacedKey& replaced : kReplacedKeys) {
+        if (section_ == replaced.section && key == replaced.key)
+          fail(fmt::format("{}.{} belongs to an older schedule and was replaced by {}; see README \"Training "
+                           "schedule\"",
+                           section_, key, replaced.replacement));
+      }
       if (std::find(keys_.begin(), keys_.end(), key) == keys_.end())
         fail(fmt::format("unknown key '{}.{}'; valid keys of section {}: {}", section_, key, section_,
                          fmt::join(keys_, ", ")));
@@ -171,8 +286,11 @@ class Reader {
   std::vector<std::string> keys_;
 };
 
-// Shortest text that reads back to the same double.
-std::string number_text(double value) { return fmt::format("{}", value); }
+// Shortest text that reads back to the same double (YAML spells infinity .inf).
+std::string number_text(double value) {
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return fmt::format("{}", value);
+}
 
 class Writer {
  public:
@@ -190,6 +308,19 @@ class Writer {
   void field(const std::string& key, int value) { out_ << YAML::Key << key << YAML::Value << value; }
   void field(const std::string& key, std::int64_t value) { out_ << YAML::Key << key << YAML::Value << value; }
   void field(const std::string& key, std::uint64_t value) { out_ << YAML::Key << key << YAML::Value << value; }
+  template <class E>
+    requires is_config_enum<E>
+  void field(const std::string& key, E value) {
+    out_ << YAML::Key << key << YAML::Value << std::string(enum_text(value));
+  }
+  template <class T>
+  void field(const std::string& key, const std::optional<T>& value) {
+    if (value) {
+      field(key, *value);
+    } else {
+      out_ << YAML::Key << key << YAML::Value << YAML::Null;
+    }
+  }
   void field(const std::string& key, const std::vector<int>& value) {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << value;
   }
@@ -237,26 +368,31 @@ void require_at_least(const std::string& key, std::int64_t value, std::int64_t m
   if (value < minimum) range_error(key, std::to_string(value), fmt::format("must be >= {}", minimum));
 }
 
-void require_one_of(const std::string& key, const std::string& value, const std::vector<std::string>& choices) {
-  if (std::find(choices.begin(), choices.end(), value) == choices.end())
-    range_error(key, "'" + value + "'", fmt::format("must be one of {}", fmt::join(choices, ", ")));
+void require_in(const std::string& key, std::int64_t value, std::int64_t minimum, std::int64_t maximum) {
+  if (value < minimum || value > maximum)
+    range_error(key, std::to_string(value), fmt::format("must be in [{}, {}]", minimum, maximum));
 }
 
 }  // namespace
 
 void validate(const TrainConfig& c) {
-  require_one_of("env.name", c.env.name, {"pendulum", "door"});
-  require_one_of("tank.mode", c.tank.mode, {"off", "inference", "extended_termination", "extended_state"});
-  require_one_of("tank.rule", c.tank.rule, {"no_refill", "exact"});
+  if (c.env.name.empty()) range_error("env.name", "''", "must name an environment");
+  if (!(std::isfinite(c.env.passivity_tolerance_j) && c.env.passivity_tolerance_j >= 0.0))
+    range_error("env.passivity_tolerance_j", number_text(c.env.passivity_tolerance_j), "must be a finite number >= 0");
   if (!(std::isfinite(c.tank.threshold_j) && c.tank.threshold_j >= 0.0))
     range_error("tank.threshold_j", number_text(c.tank.threshold_j), "must be a finite number >= 0");
   if (!(std::isfinite(c.tank.initial_energy_j) && c.tank.initial_energy_j > c.tank.threshold_j))
     range_error("tank.initial_energy_j", number_text(c.tank.initial_energy_j),
                 fmt::format("must be finite and > tank.threshold_j ({})", number_text(c.tank.threshold_j)));
+  if (c.tank.max_energy_j) {
+    if (c.tank.rule != tank::UpdateRule::exact)
+      range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "is only meaningful with tank.rule = exact");
+    if (!(std::isfinite(*c.tank.max_energy_j) && *c.tank.max_energy_j >= c.tank.initial_energy_j))
+      range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "must be finite and >= tank.initial_energy_j");
+  }
 
   require_positive("sac.actor_lr", c.sac.actor_lr);
   require_positive("sac.critic_lr", c.sac.critic_lr);
-  require_one_of("sac.lr_schedule", c.sac.lr_schedule, {"constant", "linear"});
   if (!(c.sac.gamma >= 0.0 && c.sac.gamma <= 1.0)) range_error("sac.gamma", number_text(c.sac.gamma), "must be in [0, 1]");
   if (!(c.sac.tau > 0.0 && c.sac.tau <= 1.0)) range_error("sac.tau", number_text(c.sac.tau), "must be in (0, 1]");
   require_at_least("sac.target_update_period", c.sac.target_update_period, 1);
@@ -274,26 +410,36 @@ void validate(const TrainConfig& c) {
   if (!std::isfinite(c.sac.target_entropy))
     range_error("sac.target_entropy", number_text(c.sac.target_entropy), "must be finite");
 
-  require_at_least("schedule.epochs", c.schedule.epochs, 1);
-  require_at_least("schedule.steps_per_epoch", c.schedule.steps_per_epoch, 1);
-  require_at_least("schedule.steps_per_trajectory", c.schedule.steps_per_trajectory, 1);
-  require_at_least("schedule.steps_before_training", c.schedule.steps_before_training, 0);
-  require_at_least("schedule.gradient_steps", c.schedule.gradient_steps, 0);
+  // Bounded so that step counters and the total (training_episodes × training_episode_steps) fit comfortably.
+  require_in("schedule.training_episodes", c.schedule.training_episodes, 1, 10'000'000);
+  require_in("schedule.training_episode_steps", c.schedule.training_episode_steps, 1, 100'000'000);
+  require_at_least("schedule.learning_starts", c.schedule.learning_starts, 0);
+  require_in("schedule.train_freq", c.schedule.train_freq, 1, c.schedule.training_episode_steps);
+  if (c.schedule.training_episode_steps % c.schedule.train_freq != 0)
+    range_error("schedule.train_freq", std::to_string(c.schedule.train_freq),
+                fmt::format("must divide schedule.training_episode_steps ({}) so that every epoch ends with a "
+                            "rollout", c.schedule.training_episode_steps));
+  require_in("schedule.gradient_steps", c.schedule.gradient_steps, 0, 1'000'000);
 
-  require_one_of("exploration.mode", c.exploration.mode, {"gsde", "gaussian"});
-  require_one_of("exploration.warmup", c.exploration.warmup, {"policy", "random"});
+  require_at_least("evaluation.every_episodes", c.evaluation.every_episodes, 0);
+  require_at_least("evaluation.episodes", c.evaluation.episodes, 1);
+  require_in("evaluation.episode_steps", c.evaluation.episode_steps, 1, 100'000'000);
+  if (c.evaluation.policy == RunPolicy::best && c.evaluation.every_episodes == 0)
+    range_error("evaluation.policy", "best",
+                "needs evaluations to pick from (evaluation.every_episodes > 0); use evaluation.policy = last");
+
   if (!(std::isfinite(c.exploration.log_std_init) && std::fabs(c.exploration.log_std_init) <= 20.0))
     range_error("exploration.log_std_init", number_text(c.exploration.log_std_init), "must be in [-20, 20]");
   if (!(std::isfinite(c.exploration.action_noise_std) && c.exploration.action_noise_std >= 0.0))
     range_error("exploration.action_noise_std", number_text(c.exploration.action_noise_std), "must be >= 0");
 
-  require_positive("normalization.observation_clip", c.normalization.observation_clip);
+  if (!(c.normalization.observation_clip > 0.0))
+    range_error("normalization.observation_clip", number_text(c.normalization.observation_clip),
+                "must be > 0 (.inf: no clipping)");
   require_positive("normalization.reward_clip", c.normalization.reward_clip);
 
-  require_at_least("run.threads", c.run.threads, 0);
-  if (c.run.threads > 256) range_error("run.threads", std::to_string(c.run.threads), "must be <= 256");
+  require_in("run.threads", c.run.threads, 0, 256);
   require_at_least("run.checkpoint_every_epochs", c.run.checkpoint_every_epochs, 1);
-  require_at_least("run.eval_episodes", c.run.eval_episodes, 0);
 }
 
 TrainConfig parse_train_config(const std::string& yaml_text, const std::string& source,
@@ -333,26 +479,33 @@ std::string to_yaml(const TrainConfig& config) {
 }
 
 std::string resume_incompatibility(const TrainConfig& saved, const TrainConfig& requested) {
-  auto differ = [](const std::string& key, const auto& a, const auto& b) -> std::string {
-    if (a == b) return "";
-    return fmt::format("{} differs from the saved run's ({} vs {})", key, fmt::format("{}", b), fmt::format("{}", a));
-  };
-  for (const std::string& message :
-       {differ("env.name", saved.env.name, requested.env.name),
-        differ("tank.mode", saved.tank.mode, requested.tank.mode),
-        differ("sac.hidden_layers", fmt::format("[{}]", fmt::join(saved.sac.hidden_layers, ", ")),
-               fmt::format("[{}]", fmt::join(requested.sac.hidden_layers, ", "))),
-        differ("sac.buffer_capacity", saved.sac.buffer_capacity, requested.sac.buffer_capacity),
-        differ("exploration.mode", saved.exploration.mode, requested.exploration.mode),
-        differ("exploration.full_std", saved.exploration.full_std, requested.exploration.full_std),
-        differ("normalization.observations", saved.normalization.observations, requested.normalization.observations),
-        differ("normalization.rewards", saved.normalization.rewards, requested.normalization.rewards),
-        differ("schedule.steps_per_epoch", saved.schedule.steps_per_epoch, requested.schedule.steps_per_epoch)})
-    if (!message.empty()) return message;
-  if (requested.schedule.epochs < saved.schedule.epochs)
-    return fmt::format("schedule.epochs ({}) is below the saved run's ({})", requested.schedule.epochs,
-                       saved.schedule.epochs);
-  return "";
+  if (requested.schedule.training_episodes < saved.schedule.training_episodes)
+    return fmt::format("schedule.training_episodes ({}) is below the saved run's ({})",
+                       requested.schedule.training_episodes, saved.schedule.training_episodes);
+  TrainConfig extended = saved;
+  extended.schedule.training_episodes = requested.schedule.training_episodes;
+  extended.run.threads = requested.run.threads;  // a resource, not a setting of the run
+  if (to_yaml(extended) == to_yaml(requested)) return "";
+  // Name the first differing key: compare the resolved texts line by line (one key per line).
+  std::istringstream a(to_yaml(extended)), b(to_yaml(requested));
+  std::string section, line_a, line_b;
+  while (std::getline(a, line_a) && std::getline(b, line_b)) {
+    if (!line_a.empty() && line_a[0] != ' ') section = line_a.substr(0, line_a.find(':'));
+    if (line_a != line_b) {
+      const auto trim = [](const std::string& line) { return line.substr(line.find_first_not_of(' ')); };
+      return fmt::format("{}.{} differs from the saved run's ({} vs {})", section,
+                         trim(line_a).substr(0, trim(line_a).find(':')), trim(line_b), trim(line_a));
+    }
+  }
+  return "the configuration differs from the saved run's";
 }
+
+std::string_view to_string(ExplorationMode value) { return enum_text(value); }
+std::string_view to_string(LrSchedule value) { return enum_text(value); }
+std::string_view to_string(Warmup value) { return enum_text(value); }
+std::string_view to_string(UpdateOrder value) { return enum_text(value); }
+std::string_view to_string(SdeResample value) { return enum_text(value); }
+std::string_view to_string(RunPolicy value) { return enum_text(value); }
+std::string_view to_string(LearnerKind value) { return enum_text(value); }
 
 }  // namespace etank::config

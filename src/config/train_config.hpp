@@ -1,74 +1,117 @@
 #pragma once
-// The configuration of a training run: the paper's Table I (schedule + SAC), the exploration and
-// normalisation choices of the authors' script, and the environment and tank the agent trains in.
+// The configuration of a training run: the paper's Table I read the way the authors ran it (Stable-Baselines3
+// semantics: see README "Training schedule"), the exploration and normalisation choices of the authors'
+// script, and the whole environment the agent trains in (task, tank, force fields, tolerances) — so that a
+// run's saved config.yaml is the whole run and `--resume` reproduces it exactly.
 //
 // Loaded from YAML (configs/pendulum.yaml, configs/door.yaml) with `section.key=value` overrides. Every key
-// has a default here; a preset only has to name what differs, but ours spell Table I out in full.
+// has a default here; a preset only has to name what differs, but ours spell the authors' runs out in full.
 // Torch-free: the CLI and the experiments read configs without linking libtorch.
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "tank/energy_tank.hpp"
+#include "tank/tank_mode.hpp"
 
 namespace etank::config {
 
+// The training vocabulary: one enum per concept, parsed here (the owner of the training configuration).
+enum class ExplorationMode { gsde, gaussian };
+enum class LrSchedule { constant, linear };          // linear: decays to 0 at the last env step (SB3 linear_schedule)
+enum class Warmup { policy, random };                // policy: gSDE on the untrained actor (use_sde_at_warmup)
+enum class UpdateOrder { after_rollout, interleaved };
+enum class SdeResample { rollout, episode };         // when gSDE draws a new exploration matrix
+enum class RunPolicy { best, last };                 // which checkpoint of a run evaluate/task-energy/studies use
+enum class LearnerKind { autograd, fused };
+
+std::string_view to_string(ExplorationMode value);
+std::string_view to_string(LrSchedule value);
+std::string_view to_string(Warmup value);
+std::string_view to_string(UpdateOrder value);
+std::string_view to_string(SdeResample value);
+std::string_view to_string(RunPolicy value);
+std::string_view to_string(LearnerKind value);
+
 struct EnvSection {
   std::string name = "pendulum";
+  std::optional<std::string> force;           // constant force field, `--force` syntax BODY:FX,FY,FZ[@STEP]
+  std::optional<std::string> periodic_force;  // periodic force field, `--force-periodic` syntax BODY:FX,FY,FZ~HZ
+  double passivity_tolerance_j = 1e-6;        // a step with a passivity residual above this is a violation
 };
 
-// Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule).
+// Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max).
 struct TankSection {
-  std::string mode = "off";          // off | inference | extended_termination | extended_state
-  double initial_energy_j = 1e6;     // e0 [J]; with mode off the tank only measures ê_k
-  double threshold_j = 0.0;          // ε [J]
-  std::string rule = "no_refill";    // no_refill | exact
+  tank::TankMode mode = tank::TankMode::off;
+  double initial_energy_j = 1e6;              // e0 [J]; with mode off the tank only measures ê_k
+  double threshold_j = 0.0;                   // ε [J]
+  tank::UpdateRule rule = tank::UpdateRule::no_refill;
+  std::optional<double> max_energy_j;         // e_max [J], exact rule only
 };
 
 struct SacSection {
+  LearnerKind learner = LearnerKind::autograd;
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
-  std::string lr_schedule = "constant";  // constant | linear (decays to 0 at the last env step)
+  LrSchedule lr_schedule = LrSchedule::constant;
   double gamma = 0.99;
-  double tau = 0.005;                    // soft update coefficient
-  int target_update_period = 1;          // gradient steps between soft updates
+  double tau = 0.005;                         // soft update coefficient
+  int target_update_period = 1;               // gradient steps between soft updates
   int batch_size = 256;
   std::int64_t buffer_capacity = 1000000;
   std::vector<int> hidden_layers = {256, 256};
-  double initial_alpha = 1.0;            // entropy coefficient at start (learned; SB3's "auto")
-  double target_entropy = 0.0;           // used only when target_entropy_auto is false
-  bool target_entropy_auto = true;       // target entropy = −dim(A)
+  double initial_alpha = 1.0;                 // entropy coefficient at start (learned; SB3's "auto")
+  double target_entropy = 0.0;                // used only when target_entropy_auto is false
+  bool target_entropy_auto = true;            // target entropy = −dim(A)
 };
 
+// SB3's off-policy loop: collect train_freq env steps (a rollout), then run gradient_steps updates; training
+// episodes are cut at training_episode_steps; total = training_episodes × training_episode_steps env steps. An
+// "epoch" (one progress.csv row, the paper's word) is training_episode_steps env steps: one training episode
+// unless the tank ends it early (Extended Termination).
 struct ScheduleSection {
-  int epochs = 200;
-  int steps_per_epoch = 2500;          // env steps per epoch
-  int steps_per_trajectory = 500;      // time limit of one episode, in env steps
-  int steps_before_training = 2500;    // warm-up env steps before the first gradient step
-  int gradient_steps = 500;            // per epoch, interleaved evenly with collection
+  int training_episodes = 200;                // paper Table I "epochs"
+  int training_episode_steps = 2500;          // paper "steps per epoch": the time limit of a training episode
+  std::int64_t learning_starts = 2500;        // paper "steps before training": updates start after this many steps
+  int train_freq = 500;                       // paper "steps per trajectory": env steps per rollout
+  int gradient_steps = 500;                   // paper "gradient steps": updates per rollout
+  UpdateOrder update_order = UpdateOrder::after_rollout;  // after_rollout (SB3) or spread evenly over the rollout
+};
+
+// Periodic deterministic evaluation (SB3's EvalCallback): the best-scoring checkpoint is kept beside the last.
+struct EvaluationSection {
+  int every_episodes = 20;                    // training episodes (epochs) between evaluations; 0: none
+  int episodes = 1;                           // deterministic episodes per evaluation
+  int episode_steps = 500;                    // time limit of evaluation, inference and e* episodes
+  RunPolicy policy = RunPolicy::best;         // which checkpoint the run's users load (best needs evaluations)
 };
 
 struct ExplorationSection {
-  std::string mode = "gsde";           // gsde | gaussian
-  double log_std_init = -3.0;          // gSDE: log σ (F × A or F × 1) initial value
-  bool full_std = true;                // gSDE: one σ per (feature, action) pair, else per feature
-  bool use_expln = false;              // gSDE: σ = exp(x) for x <= 0, log1p(x) + 1 for x > 0
-  bool learn_features = true;          // gSDE: gradients of the noise/variance terms flow into z
-  std::string warmup = "policy";       // policy (gSDE on the untrained actor, as the authors) | random
-  double action_noise_std = 0.0;       // extra Gaussian noise on the squashed action during collection
+  ExplorationMode mode = ExplorationMode::gsde;
+  double log_std_init = -3.0;                 // gSDE: log σ (F × A or F × 1) initial value
+  bool full_std = true;                       // gSDE: one σ per (feature, action) pair, else per feature
+  bool use_expln = false;                     // gSDE: σ = exp(x) for x <= 0, log1p(x) + 1 for x > 0
+  bool learn_features = true;                 // gSDE: gradients of the noise/variance terms flow into z
+  SdeResample sde_resample = SdeResample::rollout;  // SB3 draws a new matrix at every rollout start
+  Warmup warmup = Warmup::policy;
+  double action_noise_std = 0.0;              // extra Gaussian noise on the squashed action during collection
 };
 
 struct NormalizationSection {
-  bool observations = true;            // running mean/std of observations
-  bool rewards = true;                 // rewards scaled by the running std of the discounted return
-  double observation_clip = 10.0;
+  bool observations = true;                   // running mean/std of observations
+  bool rewards = true;                        // rewards scaled by the running std of the discounted return
+  double observation_clip = 10.0;             // may be .inf
   double reward_clip = 10.0;
 };
 
 struct RunSection {
   std::uint64_t seed = 0;
-  int threads = 0;                     // OpenBLAS threads; 0 = as OPENBLAS_NUM_THREADS / all cores (torch pool: 1)
+  int threads = 0;                            // OpenBLAS threads; 0 = as OPENBLAS_NUM_THREADS (torch pool: 1)
   int checkpoint_every_epochs = 1;
-  bool buffer_checkpoint = true;       // save the replay buffer with the latest checkpoint
-  int eval_episodes = 0;               // deterministic episodes after each epoch (0: best = training return)
+  bool buffer_checkpoint = true;              // save the replay buffer with the latest checkpoint
 };
 
 struct TrainConfig {
@@ -76,14 +119,20 @@ struct TrainConfig {
   TankSection tank;
   SacSection sac;
   ScheduleSection schedule;
+  EvaluationSection evaluation;
   ExplorationSection exploration;
   NormalizationSection normalization;
   RunSection run;
+
+  std::int64_t total_env_steps() const {
+    return static_cast<std::int64_t>(schedule.training_episodes) * schedule.training_episode_steps;
+  }
 };
 
 // Reads a YAML file and applies overrides of the form "section.key=value" (value parsed as YAML, so lists
 // like "[64,64]" work). Throws UserError naming the file, section and key for: an unreadable or malformed
-// file, an unknown section or key (listing the valid ones), a value of the wrong type, or a value out of range.
+// file, an unknown section or key (listing the valid ones), a key of an older schedule (naming what replaced
+// it), a value of the wrong type, or a value out of range.
 TrainConfig load_train_config(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The same from YAML text (source names it in messages).
@@ -96,8 +145,9 @@ void validate(const TrainConfig& config);
 // The fully resolved configuration, readable back by parse_train_config.
 std::string to_yaml(const TrainConfig& config);
 
-// Which keys must agree between a run's saved config and a resumed run (network shapes, env, schedule
-// granularity); returns "" when compatible, else a message naming the first differing key.
+// A resumed run continues exactly as recorded; the one change it accepts is more training episodes. Returns ""
+// when `requested` differs from `saved` at most there (and not downwards), else a message naming the first
+// differing key.
 std::string resume_incompatibility(const TrainConfig& saved, const TrainConfig& requested);
 
 }  // namespace etank::config

@@ -1,11 +1,7 @@
 #pragma once
 // Environments by name, with the tank mode and perturbations composed around the task as wrappers:
 //   task (MujocoEnv: tank, gate, monitor) → ForceField → TimeLimit → ExtendedTermination | ExtendedState
-// Tank modes (paper Sec. IV):
-//   off                   no gate; ê is still measured (how the task energy e* is estimated)
-//   inference             gate: after depletion the torque is zero for the rest of the episode
-//   extended_termination  gate, and depletion ends the episode with terminated = true
-//   extended_state        gate, and the observation gets e_k / e0 appended
+// Tank modes: tank/tank_mode.hpp (paper Sec. IV).
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -13,25 +9,23 @@
 #include <string_view>
 #include <vector>
 
+#include "config/train_config.hpp"
 #include "envs/env.hpp"
 #include "tank/energy_tank.hpp"
+#include "tank/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
+#include "wrappers/periodic_force_field.hpp"
 
 namespace etank::envs {
-
-enum class TankMode { off, inference, extended_termination, extended_state };
-
-std::string_view to_string(TankMode mode);
-// Throws UserError naming the text and listing the modes.
-TankMode parse_tank_mode(std::string_view text);
-bool gates_torque(TankMode mode);  // every mode but off
 
 struct EnvConfig {
   std::string name = "pendulum";
   tank::TankConfig tank;
-  TankMode tank_mode = TankMode::off;
+  tank::TankMode tank_mode = tank::TankMode::off;
   std::optional<wrappers::ForceFieldConfig> force_field;
+  std::optional<wrappers::PeriodicForce> periodic_force;
   double passivity_tolerance_j = 1e-6;
+  std::optional<int> max_episode_steps;  // time limit in agent steps (>= 1); the task's own when unset
   // Replaces the task's MJCF (a path relative to the assets directory, or absolute): model variants, tests.
   std::optional<std::filesystem::path> model_file;
 };
@@ -41,5 +35,9 @@ struct EnvConfig {
 std::unique_ptr<Env> make_env(const EnvConfig& config);
 
 std::vector<std::string> known_env_names();
+
+// The environment a training run describes (its env and tank sections), with episodes of max_episode_steps.
+// Throws UserError naming the config key of a malformed force field.
+EnvConfig env_config_of(const config::TrainConfig& config, int max_episode_steps);
 
 }  // namespace etank::envs

@@ -7,7 +7,7 @@ add_library(etank_experiments
   pendulum_study.cpp
   plot.cpp)
 target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(etank_experiments PUBLIC etank_io fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
+target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
 # Rollouts and policies by name (issue 3) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)

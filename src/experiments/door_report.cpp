@@ -8,6 +8,7 @@
 
 #include "experiments/plot.hpp"
 #include "experiments/rollout_files.hpp"
+#include "runtime/platform.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 
@@ -91,6 +92,7 @@ nlohmann::json summary(const DoorReportInput& input) {
             {"force_amplitude_n", o.force.amplitude_n},
             {"force_frequency_hz", o.force.frequency_hz},
             {"passivity_tolerance_j", o.passivity_tolerance_j}}},
+          {"platform", runtime::describe_platform()},
           {"task_energy_j", input.result.task_energy_j},
           {"initial_energy_j", input.result.initial_energy_j},
           {"conditions", conditions},

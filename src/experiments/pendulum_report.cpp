@@ -11,6 +11,7 @@
 
 #include "experiments/plot.hpp"
 #include "io/atomic_file.hpp"
+#include "runtime/platform.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
 
@@ -269,7 +270,8 @@ std::map<std::string, AgentSummary> write_pendulum_report(const PendulumStudyOpt
                        {"training_energy_ratio", inf.training_energy_j / e0.training_energy_j},
                        {"task_energy_ratio_per_seed", task_ratio},
                        {"training_e0_j_per_seed", e0_used}};
-  const json summary = {{"profile", o.profile.name}, {"seeds", o.seeds}, {"agents", agents}, {"claims", claims}};
+  const json summary = {{"profile", o.profile.name}, {"seeds", o.seeds},         {"agents", agents},
+                       {"claims", claims},         {"platform", runtime::describe_platform()}};
   io::write_file_atomic(o.out_dir / "summary.json", summary.dump(2) + "\n");
   io::write_file_atomic(o.out_dir / "summary.md", markdown(o, summaries, claims));
   return summaries;

@@ -26,21 +26,26 @@ StudyProfile pendulum_profile(const std::string& name) {
   // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
   if (name == "paper") return {"paper", {}, 100, "0,7,11,17,29"};
   if (name == "quick") {
-    // Table I needs ~200 epochs; quick keeps SAC + gSDE + the tank and trades only speed: narrower
-    // networks, one update per env step, faster soft updates, more initial exploration (the settings
-    // tests/rl/learning_test.cpp shows to swing the Pendulum up within 15 000 steps).
+    // The configured schedule needs ~500k updates per run; quick keeps SAC + gSDE + the tank and trades only
+    // speed: narrower networks, 500-step training episodes with one update per env step spread over each
+    // rollout, faster soft updates, more initial exploration (the settings tests/rl/learning_test.cpp shows to
+    // swing the Pendulum up within 25 000 steps).
     return {"quick",
             {"sac.hidden_layers=[64,64]", "sac.batch_size=128", "sac.lr_schedule=constant", "sac.actor_lr=0.001",
-             "sac.critic_lr=0.001", "sac.tau=0.01", "sac.target_update_period=1", "schedule.epochs=10",
-             "schedule.steps_before_training=1000", "schedule.gradient_steps=2500", "normalization.rewards=false",
-             "exploration.action_noise_std=0", "exploration.log_std_init=-1", "run.checkpoint_every_epochs=2"},
+             "sac.critic_lr=0.001", "sac.tau=0.01", "sac.target_update_period=1", "schedule.training_episodes=50",
+             "schedule.training_episode_steps=500", "schedule.learning_starts=1000", "schedule.train_freq=500",
+             "schedule.gradient_steps=500", "schedule.update_order=interleaved", "exploration.sde_resample=episode",
+             "evaluation.every_episodes=0", "evaluation.policy=last", "normalization.rewards=false",
+             "normalization.observation_clip=10", "exploration.action_noise_std=0", "exploration.log_std_init=-1",
+             "run.checkpoint_every_epochs=10"},
             30,
             "0,7,11"};
   }
   if (name == "smoke") {
     return {"smoke",
-            {"schedule.epochs=2", "schedule.steps_per_epoch=500", "schedule.steps_before_training=250",
-             "schedule.gradient_steps=20", "sac.batch_size=32", "sac.buffer_capacity=5000"},
+            {"schedule.training_episodes=2", "schedule.training_episode_steps=500", "schedule.learning_starts=250",
+             "schedule.train_freq=100", "schedule.gradient_steps=4", "evaluation.every_episodes=1",
+             "sac.batch_size=32", "sac.buffer_capacity=5000"},
             3,
             "0,1"};
   }
@@ -192,6 +197,8 @@ void train_agents(const StageContext& c, const std::string& agent, const std::st
     auto args = train_args(c, dir, seed);
     if (args[1] != "--resume") {
       args.insert(args.end(), {"--tank", tank_mode});
+      // The authors clipped normalised observations at 1 except with the tank level in the observation.
+      if (tank_mode == "extended_state") args.insert(args.end(), {"--set", "normalization.observation_clip=.inf"});
       if (tank_mode != "off") {
         const double e0 = read_recommended_initial_energy(run_dir(c.options, "task_energy", kAgentUnconstrained, seed));
         args.insert(args.end(), {"--tank-init", fmt::format("{}", e0)});

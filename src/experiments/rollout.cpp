@@ -8,16 +8,10 @@
 #include <limits>
 
 #include "io/error.hpp"
+#include "io/seeds.hpp"
 
 namespace etank::experiments {
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 void check_action(std::span<const double> action, const RolloutOptions& options, int episode, int step) {
   for (std::size_t i = 0; i < action.size(); ++i) {
@@ -99,10 +93,10 @@ class EpisodeBooks {
 }  // namespace
 
 std::uint64_t episode_seed(std::uint64_t base_seed, int episode) {
-  return splitmix64(base_seed + static_cast<std::uint64_t>(episode));
+  return io::splitmix64(base_seed + static_cast<std::uint64_t>(episode));
 }
 
-std::uint64_t policy_seed(std::uint64_t episode_seed) { return splitmix64(episode_seed ^ 0x5DEECE66Dull); }
+std::uint64_t policy_seed(std::uint64_t episode_seed) { return io::splitmix64(episode_seed ^ 0x5DEECE66Dull); }
 
 RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptions& options) {
   const envs::EnvSpec& spec = env.spec();

@@ -1,5 +1,7 @@
 #include "experiments/rollout_files.hpp"
 
+#include "runtime/platform.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -74,6 +76,7 @@ nlohmann::json summary_json(const RolloutResult& result, const nlohmann::json& a
       {"truncations", s.truncations},
       {"max_passivity_residual_j", finite_or_null(s.max_passivity_residual_j)},
       {"metrics", metrics},
+      {"platform", runtime::describe_platform()},
   };
 }
 

@@ -1,12 +1,5 @@
-find_package(Torch REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
-# Torch's imported targets are local to this directory; tests and benchmarks link etank_rl from elsewhere.
-foreach(torch_target torch torch_cpu torch_library torch_cpu_library c10)
-  if(TARGET ${torch_target})
-    set_target_properties(${torch_target} PROPERTIES IMPORTED_GLOBAL TRUE)
-  endif()
-endforeach()
 # Torch-free data structures (replay buffer, running normalisation): testable and usable without libtorch.
 add_library(etank_rl_data replay_buffer.cpp normalization.cpp)
 target_include_directories(etank_rl_data PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -20,10 +13,11 @@ add_library(etank_rl
   checkpoint.cpp
   torchscript.cpp
   sac_policy.cpp
-  threads.cpp
-  trainer.cpp)
+  trainer.cpp
+  run_files.cpp
+  divergence_guard.cpp)
 target_include_directories(etank_rl PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_rl_data etank_tank etank_io etank_config fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
+target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
 
 # <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,
 # more than the file's own code). Precompiled once here and reused by the torch-heavy test and bench

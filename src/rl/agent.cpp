@@ -1,6 +1,10 @@
 #include "rl/agent.hpp"
 
+#include <fmt/format.h>
+
 #include <cassert>
+
+#include "io/error.hpp"
 
 namespace etank::rl {
 
@@ -9,7 +13,7 @@ SacSettings sac_settings(const config::TrainConfig& config, std::size_t observat
   s.actor.observation_size = static_cast<std::int64_t>(observation_size);
   s.actor.action_size = static_cast<std::int64_t>(action_size);
   s.actor.hidden.assign(config.sac.hidden_layers.begin(), config.sac.hidden_layers.end());
-  s.actor.gsde = config.exploration.mode == "gsde";
+  s.actor.gsde = config.exploration.mode == config::ExplorationMode::gsde;
   s.actor.full_std = config.exploration.full_std;
   s.actor.use_expln = config.exploration.use_expln;
   s.actor.learn_features = config.exploration.learn_features;
@@ -25,40 +29,53 @@ SacSettings sac_settings(const config::TrainConfig& config, std::size_t observat
   return s;
 }
 
+std::unique_ptr<Learner> make_learner(config::LearnerKind kind, const SacSettings& settings, std::uint64_t seed) {
+  switch (kind) {
+    case config::LearnerKind::autograd: return std::make_unique<SacLearner>(settings, seed);
+    case config::LearnerKind::fused: break;
+  }
+  throw UserError(fmt::format("sac.learner = {} is not available in this build (known: autograd)",
+                              config::to_string(kind)));
+}
+
+namespace {
+std::size_t noise_size(const SacSettings& settings) {
+  const std::int64_t features = settings.actor.hidden.back(), actions = settings.actor.action_size;
+  return static_cast<std::size_t>(settings.actor.gsde ? features * actions : actions);
+}
+}  // namespace
+
 SacAgent::SacAgent(const config::TrainConfig& config, std::size_t observation_size, std::size_t action_size,
                    std::uint64_t seed)
     : observation_size_(observation_size),
       action_size_(action_size),
-      learner_(sac_settings(config, observation_size, action_size), seed),
+      gsde_(config.exploration.mode == config::ExplorationMode::gsde),
+      learner_(make_learner(config.sac.learner, sac_settings(config, observation_size, action_size), seed)),
       observations_(observation_size, config.normalization.observations, config.normalization.observation_clip),
       rewards_(config.normalization.rewards, config.sac.gamma, config.normalization.reward_clip),
-      normalized_(observation_size),
-      input_(torch::zeros({1, static_cast<std::int64_t>(observation_size)})),
-      unit_noise_(torch::zeros(learner_.actor()->noise_shape(1))),
-      exploration_(torch::zeros(learner_.actor()->noise_shape(1))) {}
+      input_(observation_size),
+      unit_noise_(noise_size(sac_settings(config, observation_size, action_size))),
+      sigma_(gsde_ ? unit_noise_.size() : 0),
+      exploration_(gsde_ ? unit_noise_.size() : 0),
+      output_(action_size) {}
 
 void SacAgent::reset_exploration(std::mt19937_64& rng) {
   exploration_resets_ += 1;
-  if (!learner_.actor()->shape().gsde) return;
-  torch::NoGradGuard no_grad;
-  float* xi = unit_noise_.data_ptr<float>();
-  for (std::int64_t i = 0; i < unit_noise_.numel(); ++i) xi[i] = unit_normal_(rng);
-  exploration_.copy_(learner_.actor()->gsde_std() * unit_noise_);
+  if (!gsde_) return;
+  for (float& xi : unit_noise_) xi = unit_normal_(rng);
+  learner_->exploration_std(sigma_);
+  for (std::size_t i = 0; i < exploration_.size(); ++i) exploration_[i] = sigma_[i] * unit_noise_[i];
 }
 
 void SacAgent::act(std::span<const double> observation, std::span<double> action, bool deterministic,
                    std::mt19937_64& rng) {
   assert(observation.size() == observation_size_ && action.size() == action_size_);
-  torch::NoGradGuard no_grad;
-  observations_.normalize(observation, std::span<float>(input_.data_ptr<float>(), observation_size_));
-  const bool gsde = learner_.actor()->shape().gsde;
-  if (!deterministic && !gsde) {
-    float* xi = unit_noise_.data_ptr<float>();
-    for (std::size_t j = 0; j < action_size_; ++j) xi[j] = unit_normal_(rng);
+  observations_.normalize(observation, input_);
+  if (!deterministic && !gsde_) {
+    for (std::size_t j = 0; j < action_size_; ++j) unit_noise_[j] = unit_normal_(rng);
   }
-  const torch::Tensor out = learner_.actor()->act(input_, gsde ? exploration_ : unit_noise_, deterministic);
-  const float* values = out.data_ptr<float>();
-  for (std::size_t j = 0; j < action_size_; ++j) action[j] = values[j];
+  learner_->act(input_, gsde_ ? exploration_ : unit_noise_, deterministic, output_);
+  for (std::size_t j = 0; j < action_size_; ++j) action[j] = output_[j];
 }
 
 }  // namespace etank::rl

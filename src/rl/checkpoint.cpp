@@ -56,7 +56,7 @@ void stats_from(const json& j, RunningMeanStd& stats, const std::string& what) {
   stats.count = j.at("count").get<double>();
 }
 
-std::string learner_bytes(const SacLearner& learner) {
+std::string learner_bytes(const Learner& learner) {
   c10::Dict<std::string, torch::Tensor> dict;
   for (const auto& [name, tensor] : learner.state()) dict.insert(name, tensor.detach().clone());
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
@@ -259,6 +259,7 @@ void save_checkpoint(const fs::path& directory, const SacAgent& agent, const jso
   json agent_json = {{"observations", stats_json(agent.observations().stats())},
                      {"rewards", stats_json(agent.rewards().stats())},
                      {"running_return", agent.rewards().running_return()},
+                     {"learner", config::to_string(agent.learner().kind())},  // informative: both read learner.pt
                      {"trainer", trainer_state}};
   files["agent.json"] = agent_json.dump(1);
   if (buffer) {

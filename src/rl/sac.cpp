@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "io/error.hpp"
@@ -89,6 +91,34 @@ SacLearner::SacLearner(SacSettings settings, std::uint64_t seed)
 }
 
 double SacLearner::alpha() const { return std::exp(log_alpha_.item<double>()); }
+
+BatchView SacLearner::batch() {
+  return {batch_.observations.data_ptr<float>(), batch_.actions.data_ptr<float>(), batch_.rewards.data_ptr<float>(),
+          batch_.continues.data_ptr<float>(), static_cast<std::size_t>(settings_.batch_size)};
+}
+
+void SacLearner::act(std::span<const float> observation, std::span<const float> noise, bool deterministic,
+                     std::span<float> action) {
+  assert(static_cast<std::int64_t>(observation.size()) == settings_.actor.observation_size);
+  assert(static_cast<std::int64_t>(action.size()) == settings_.actor.action_size);
+  torch::NoGradGuard no_grad;
+  // The spans are the caller's buffers: wrapped, not copied (from_blob never writes through a const input).
+  const torch::Tensor input =
+      torch::from_blob(const_cast<float*>(observation.data()), {1, settings_.actor.observation_size});
+  const auto noise_shape = actor_->noise_shape(1);
+  const torch::Tensor exploration = torch::from_blob(const_cast<float*>(noise.data()), noise_shape);
+  const torch::Tensor out = actor_->act(input, exploration, deterministic);
+  const float* values = out.data_ptr<float>();
+  std::copy(values, values + action.size(), action.begin());
+}
+
+void SacLearner::exploration_std(std::span<float> sigma) {
+  assert(settings_.actor.gsde);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor std = actor_->gsde_std().contiguous();
+  assert(static_cast<std::size_t>(std.numel()) == sigma.size());
+  std::copy(std.data_ptr<float>(), std.data_ptr<float>() + sigma.size(), sigma.begin());
+}
 
 UpdateStats SacLearner::update(double actor_lr, double critic_lr) {
   {

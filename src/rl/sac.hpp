@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/learner.hpp"
 #include "rl/networks.hpp"
 
 namespace etank::rl {
@@ -36,13 +37,6 @@ struct SacSettings {
   std::int64_t batch_size = 256;
 };
 
-struct UpdateStats {
-  double critic_loss = 0.0;
-  double actor_loss = 0.0;
-  double alpha = 0.0;    // the coefficient used in this step (before its own update)
-  double entropy = 0.0;  // −mean log π(ã|s)
-};
-
 // One training batch, written in place by the replay buffer's sampler.
 struct SacBatch {
   torch::Tensor observations;   // [2B, O]: rows 0..B−1 = s, rows B..2B−1 = s'
@@ -51,14 +45,17 @@ struct SacBatch {
   torch::Tensor continues;      // [B, 1]: 1 − terminated
 };
 
-class SacLearner {
+// The reference learner: autograd computes every gradient.
+class SacLearner final : public Learner {
  public:
   SacLearner(SacSettings settings, std::uint64_t seed);
 
-  SacBatch& batch() { return batch_; }
-  const SacBatch& batch() const { return batch_; }
+  config::LearnerKind kind() const override { return config::LearnerKind::autograd; }
+  BatchView batch() override;
+  SacBatch& batch_tensors() { return batch_; }
+  const SacBatch& batch_tensors() const { return batch_; }
   // One gradient step on batch(); draws the exploration noise from the learner's own generator.
-  UpdateStats update(double actor_lr, double critic_lr);
+  UpdateStats update(double actor_lr, double critic_lr) override;
   // The same with given standard-normal noise of shape noise_shape() (for tests and references): gSDE
   // [F, A] (one W for s and s'), Gaussian [2B, A] (rows for s, then s').
   UpdateStats update_with_noise(const torch::Tensor& unit_noise, double actor_lr, double critic_lr);
@@ -69,15 +66,17 @@ class SacLearner {
   const TwinCritic& critic() const { return critic_; }
   const TwinCritic& critic_target() const { return critic_target_; }
   const SacSettings& settings() const { return settings_; }
-  double alpha() const;
+  double alpha() const override;
   const torch::Tensor& log_alpha() const { return log_alpha_; }
-  std::int64_t updates() const { return updates_; }
+  std::int64_t updates() const override { return updates_; }
 
-  // Everything a checkpoint needs to continue training exactly: parameters, targets, Adam moments and
-  // steps, counters and the generator state. load_state throws UserError naming a missing or mis-shaped
-  // entry.
-  std::map<std::string, torch::Tensor> state() const;
-  void load_state(const std::map<std::string, torch::Tensor>& state);
+  void act(std::span<const float> observation, std::span<const float> noise, bool deterministic,
+           std::span<float> action) override;
+  void exploration_std(std::span<float> sigma) override;
+  const ActorImpl& actor_module() override { return *actor_; }
+
+  std::map<std::string, torch::Tensor> state() const override;
+  void load_state(const std::map<std::string, torch::Tensor>& state) override;
 
  private:
   SacSettings settings_;

@@ -8,6 +8,7 @@
 #include "io/error.hpp"
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
+#include "rl/run_files.hpp"
 
 namespace etank::rl {
 namespace fs = std::filesystem;
@@ -43,10 +44,10 @@ std::unique_ptr<Policy> load_run_policy(const fs::path& path, const envs::EnvSpe
                                         bool deterministic) {
   const bool checkpoint_dir = fs::exists(path / "manifest.json");
   const fs::path run = checkpoint_dir ? path.parent_path().parent_path() : path;
-  const fs::path checkpoint = checkpoint_dir ? path : path / "checkpoints" / "latest";
-  if (!fs::exists(run / "config.yaml"))
-    throw UserError(fmt::format("policy {}: no config.yaml (not a training run directory)", path.string()));
-  const config::TrainConfig config = config::load_train_config((run / "config.yaml").string());
+  if (!fs::exists(run / kRunConfigFile))
+    throw UserError(fmt::format("policy {}: no {} (not a training run directory)", path.string(), kRunConfigFile));
+  const config::TrainConfig config = read_run_config(run);
+  const fs::path checkpoint = checkpoint_dir ? path : run_policy_checkpoint(run, config);
   auto agent = std::make_unique<SacAgent>(config, env.observation_size, env.action_size, seed);
   try {
     load_checkpoint(checkpoint, *agent, nullptr);

@@ -1,6 +1,6 @@
 #pragma once
-// A trained SAC actor as a Policy: `--policy runs/NAME` (the run's latest checkpoint) or
-// `--policy runs/NAME/checkpoints/best` (a specific checkpoint). Deterministic by default (tanh of the
+// A trained SAC actor as a Policy: `--policy runs/NAME` (the run's policy: its best or latest checkpoint, as
+// the run's evaluation.policy says) or `--policy runs/NAME/checkpoints/latest` (a specific checkpoint). Deterministic by default (tanh of the
 // mean, as in inference); stochastic draws gSDE's matrix at every reset.
 #include <cstdint>
 #include <filesystem>

@@ -58,8 +58,8 @@ class TorchScriptPolicy final : public Policy {
 
 }  // namespace
 
-void export_deterministic_actor(const SacAgent& agent, const std::filesystem::path& path) {
-  const ActorImpl& actor = *agent.learner().actor();
+void export_deterministic_actor(SacAgent& agent, const std::filesystem::path& path) {
+  const ActorImpl& actor = agent.learner().actor_module();
   torch::jit::Module module("EtankDeterministicActor");
   const ObservationNormalizer& norm = agent.observations();
   const auto stats_tensor = [](const std::vector<double>& values) {

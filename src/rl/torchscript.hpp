@@ -17,7 +17,7 @@ namespace etank::rl {
 class SacAgent;
 
 // Writes the module atomically. Throws UserError when the file cannot be written.
-void export_deterministic_actor(const SacAgent& agent, const std::filesystem::path& path);
+void export_deterministic_actor(SacAgent& agent, const std::filesystem::path& path);
 
 // Loads FILE.pt and checks it once on a zero observation. Throws UserError when the file is missing or
 // not TorchScript, when forward fails on a [1, O] float tensor, or when its output size differs from the

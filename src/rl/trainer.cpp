@@ -2,22 +2,22 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cfloat>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <span>
 #include <sstream>
 #include <utility>
 #include <vector>
 
-#include "io/atomic_file.hpp"
-#include "io/csv.hpp"
 #include "io/error.hpp"
+#include "io/seeds.hpp"
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
+#include "rl/divergence_guard.hpp"
 #include "rl/replay_buffer.hpp"
+#include "rl/run_files.hpp"
 #include "rl/torchscript.hpp"
 
 namespace etank::rl {
@@ -27,21 +27,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-const std::vector<std::string> kProgressColumns = {
-    "epoch",        "env_steps",       "grad_steps",  "wall_s",     "epoch_return",  "mean_episode_return",
-    "episodes",     "epoch_energy_spent", "mean_episode_energy", "depletions", "alpha", "actor_loss",
-    "critic_loss",  "steps_per_s",     "eval_mean_return"};
-
-// What one epoch adds up to (one progress.csv row).
-struct EpochStats {
-  double epoch_return = 0.0, energy_spent_j = 0.0;
-  double episode_return_sum = 0.0, episode_energy_sum_j = 0.0;
-  int episodes = 0, depletions = 0, updates = 0;
-  double alpha_sum = 0.0, actor_loss_sum = 0.0, critic_loss_sum = 0.0;
-  double mean_or_nan(double sum, int count) const { return count > 0 ? sum / count : kNaN; }
-};
-
-// The trainer's own state between epochs: counters, random streams, best score.
+// The trainer's own state between epochs (saved in every checkpoint): counters, random streams, best score.
 struct LoopState {
   int epoch = 0;  // epochs completed
   std::int64_t env_steps = 0, grad_steps = 0;
@@ -80,290 +66,352 @@ void from_json(const json& j, LoopState& s) {
   rng_from(j, "explore_rng", s.explore_rng);
 }
 
-// splitmix64: independent seeds for the random streams from one run seed.
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-// Numerical guards: a NaN or Inf (or a value float32 cannot hold: the replay buffer and the networks are
-// float32) stops training where it arises, with the step and the quantity named, before anything is saved
-// from it. The last checkpoint on disk was written from finite values and stays as it was.
-class DivergenceGuard {
- public:
-  DivergenceGuard(fs::path checkpoints, int last_checkpoint_epoch)
-      : checkpoints_(std::move(checkpoints)), last_checkpoint_epoch_(last_checkpoint_epoch) {}
-  void checkpoint_written(int epoch) { last_checkpoint_epoch_ = epoch; }
-
-  // `where` is a callable giving the place ("epoch 3, env step 450"): formatted only when something is wrong.
-  template <class Where>
-  void check_values(const Where& where, const char* quantity, std::span<const double> values) const {
-    for (std::size_t i = 0; i < values.size(); ++i)
-      if (!fits_float32(values[i])) stop(where(), fmt::format("{} component {} is {}", quantity, i, values[i]));
-  }
-  template <class Where>
-  void check_reward(const Where& where, double reward) const {
-    if (!fits_float32(reward)) stop(where(), fmt::format("the environment's reward is {}", reward));
-  }
-  void check_update(const LoopState& s, const UpdateStats& stats) const {
-    const std::string where = fmt::format("epoch {}, gradient step {}", s.epoch + 1, s.grad_steps + 1);
-    if (!std::isfinite(stats.critic_loss)) stop(where, fmt::format("the critic loss is {}", stats.critic_loss));
-    if (!std::isfinite(stats.actor_loss)) stop(where, fmt::format("the actor loss is {}", stats.actor_loss));
-    if (!(std::isfinite(stats.alpha) && stats.alpha > 0.0))
-      stop(where, fmt::format("the entropy coefficient alpha is {}", stats.alpha));
-  }
-  // Losses can stay finite while a gradient poisons the weights: nothing non-finite goes into a checkpoint.
-  void check_learner(const LoopState& s, const SacLearner& learner) const {
-    for (const auto& [name, tensor] : learner.state())
-      if (tensor.is_floating_point() && !torch::isfinite(tensor).all().item<bool>())
-        stop(fmt::format("the end of epoch {}", s.epoch), fmt::format("learner entry '{}' holds non-finite values", name));
-  }
-
- private:
-  static bool fits_float32(double value) { return std::isfinite(value) && std::abs(value) <= FLT_MAX; }
-  [[noreturn]] void stop(const std::string& where, const std::string& what) const {
-    const std::string kept =
-        last_checkpoint_epoch_ > 0
-            ? fmt::format("the last good checkpoint ({}, epoch {}) is unchanged", (checkpoints_ / "latest").string(),
-                          last_checkpoint_epoch_)
-            : std::string("no checkpoint had been written yet");
-    throw UserError(fmt::format("training stopped at {}: {}; {}", where, what, kept));
-  }
-
-  fs::path checkpoints_;
-  int last_checkpoint_epoch_;
+// What one epoch adds up to (one progress.csv row).
+struct EpochStats {
+  double epoch_return = 0.0, energy_spent_j = 0.0;
+  double episode_return_sum = 0.0, episode_energy_sum_j = 0.0, episode_energy_max_j = kNaN;
+  int episodes = 0, depletions = 0, updates = 0;
+  double alpha_sum = 0.0, actor_loss_sum = 0.0, critic_loss_sum = 0.0;
+  static double mean_or_nan(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 };
 
-// progress.csv: the header line, then one line per completed epoch (kept in memory, rewritten atomically).
-std::vector<std::string> read_progress_rows(const fs::path& path, int keep_epochs) {
-  std::vector<std::string> rows;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line) && static_cast<int>(rows.size()) < keep_epochs) rows.push_back(line);
-  return rows;
+// The training episode in progress.
+struct Episode {
+  bool running = false, depleted = false;
+  int steps = 0;
+  double episode_return = 0.0;
+};
+
+// One training run in progress, set up anew or resumed from its directory. The public methods are the steps
+// of train() below; everything between them lives here.
+class Training {
+ public:
+  Training(const config::TrainConfig& config, const TrainOptions& options);
+
+  bool finished() const { return state_.epoch >= config_.schedule.training_episodes; }
+  bool already_complete() const { return already_complete_; }
+  void start();             // writes config.yaml, progress.csv and the session record
+  void collect_rollout();   // train_freq env steps; interleaved updates among them
+  void train_after_rollout();
+  bool at_epoch_end() const { return state_.env_steps % config_.schedule.training_episode_steps == 0; }
+  void end_epoch();         // log, evaluate, checkpoint
+  TrainSummary summary() const;
+
+ private:
+  void collect_step(int step_in_rollout);
+  void start_episode();
+  void check_episode_length(const envs::StepResult& result) const;
+  void update_once();
+  bool may_update() const {
+    return buffer_.size() >= static_cast<std::size_t>(config_.sac.batch_size) &&
+           state_.env_steps >= config_.schedule.learning_starts;
+  }
+  double learning_rate(double initial) const;
+  double evaluate();
+  void save_checkpoints(bool improved);
+  std::string at_env_step() const {
+    return fmt::format("epoch {}, env step {}", state_.epoch + 1, state_.env_steps + 1);
+  }
+
+  const config::TrainConfig& config_;
+  const TrainOptions& options_;
+  const config::ScheduleSection& schedule_;
+  std::unique_ptr<envs::Env> env_, eval_env_;
+  SacAgent agent_;
+  ReplayBuffer buffer_;
+  LoopState state_;
+  DivergenceGuard guard_;
+  std::vector<std::string> progress_rows_;
+  bool already_complete_ = false;
+
+  std::uniform_real_distribution<double> uniform_action_{-1.0, 1.0};
+  std::normal_distribution<double> action_noise_;
+  std::vector<double> observation_, next_observation_, action_;
+  Episode episode_;
+  EpochStats epoch_;
+  std::chrono::steady_clock::time_point epoch_start_;
+  double tank_level_j_ = 0.0;
+  TrainSummary summary_;
+};
+
+Training::Training(const config::TrainConfig& config, const TrainOptions& options)
+    : config_(config),
+      options_(options),
+      schedule_(config.schedule),
+      env_(options.make_env(config.schedule.training_episode_steps)),
+      agent_(config, env_->spec().observation_size, env_->spec().action_size, io::derive_seed(config.run.seed, 0)),
+      buffer_(static_cast<std::size_t>(config.sac.buffer_capacity), env_->spec().observation_size,
+              env_->spec().action_size),
+      guard_(options.run_dir / "checkpoints", 0),
+      action_noise_(0.0, config.exploration.action_noise_std),
+      observation_(env_->spec().observation_size),
+      next_observation_(env_->spec().observation_size),
+      action_(env_->spec().action_size),
+      tank_level_j_(config.tank.initial_energy_j) {
+  state_.env_rng.seed(io::derive_seed(config.run.seed, 1));
+  state_.sample_rng.seed(io::derive_seed(config.run.seed, 2));
+  state_.explore_rng.seed(io::derive_seed(config.run.seed, 3));
+  const fs::path latest = options.run_dir / "checkpoints" / "latest";
+  // A run killed before its first checkpoint has nothing to restore: resuming it starts it over.
+  if (options.resume && fs::exists(latest)) {
+    ReplayBuffer* restore_buffer = checkpoint_has_buffer(latest) ? &buffer_ : nullptr;
+    const json trainer_state = load_checkpoint(latest, agent_, restore_buffer);
+    try {
+      from_json(trainer_state, state_);
+    } catch (const json::exception& error) {
+      throw UserError(fmt::format("checkpoint {}: the trainer section of agent.json is unusable ({})",
+                                  latest.string(), error.what()));
+    }
+    progress_rows_ = read_progress_rows(options.run_dir, state_.epoch);
+    guard_.checkpoint_written(state_.epoch);
+    already_complete_ = finished();
+  }
+  if (config.evaluation.every_episodes > 0) eval_env_ = options.make_env(config.evaluation.episode_steps);
 }
 
-void write_progress(const fs::path& path, const std::vector<std::string>& rows) {
-  std::ostringstream out;
-  io::CsvWriter header(out, kProgressColumns);  // prints the header line
-  for (const auto& row : rows) out << row << '\n';
-  io::write_file_atomic(path, out.str());
+void Training::start() {
+  write_progress(options_.run_dir, progress_rows_);
+  write_run_config(options_.run_dir, config_);  // what this run really uses
+  record_session(options_.run_dir, state_.epoch);
+  epoch_start_ = std::chrono::steady_clock::now();
 }
 
-std::string progress_row(const LoopState& s, const EpochStats& e, double epoch_wall_s, int steps, double eval_return) {
-  std::ostringstream out;
-  io::CsvWriter row(out, kProgressColumns);
-  out.str("");  // the header CsvWriter printed is not part of a row
-  row << s.epoch << static_cast<long long>(s.env_steps) << static_cast<long long>(s.grad_steps) << s.wall_s << e.epoch_return
-      << e.mean_or_nan(e.episode_return_sum, e.episodes) << e.episodes << e.energy_spent_j
-      << e.mean_or_nan(e.episode_energy_sum_j, e.episodes) << e.depletions
-      << e.mean_or_nan(e.alpha_sum, e.updates) << e.mean_or_nan(e.actor_loss_sum, e.updates)
-      << e.mean_or_nan(e.critic_loss_sum, e.updates) << (epoch_wall_s > 0 ? steps / epoch_wall_s : kNaN) << eval_return;
-  std::string text = out.str();
-  row.end_row();
-  return text;
+double Training::learning_rate(double initial) const {
+  if (config_.sac.lr_schedule == config::LrSchedule::constant) return initial;
+  const double progress = static_cast<double>(state_.env_steps) / static_cast<double>(config_.total_env_steps());
+  return initial * std::max(1e-8, 1.0 - progress);
 }
 
-// Mean undiscounted return of deterministic episodes (the policy as it would be evaluated).
-double evaluate_deterministic(SacAgent& agent, envs::Env& env, int episodes, int max_steps, std::uint64_t seed,
-                              const DivergenceGuard& guard, const LoopState& state) {
-  std::mt19937_64 unused(seed);
-  std::vector<double> observation(agent.observation_size()), action(agent.action_size());
+void Training::collect_rollout() {
+  if (config_.exploration.sde_resample == config::SdeResample::rollout) {
+    agent_.reset_exploration(state_.explore_rng);  // SB3 resets gSDE's noise at every rollout start
+    summary_.exploration_resets += 1;
+  }
+  for (int k = 0; k < schedule_.train_freq; ++k) {
+    collect_step(k);
+    if (schedule_.update_order != config::UpdateOrder::interleaved) continue;
+    // This step's share of the rollout's gradient steps: floor((k+1)·G/F) − floor(k·G/F).
+    const std::int64_t gradient_steps = schedule_.gradient_steps, rollout = schedule_.train_freq;
+    const std::int64_t due = (k + 1) * gradient_steps / rollout - k * gradient_steps / rollout;
+    for (std::int64_t u = 0; u < due && may_update(); ++u) update_once();
+  }
+}
+
+void Training::train_after_rollout() {
+  if (schedule_.update_order != config::UpdateOrder::after_rollout) return;
+  // SB3 trains after a rollout once more than learning_starts steps have been collected.
+  if (state_.env_steps <= schedule_.learning_starts) return;
+  for (int u = 0; u < schedule_.gradient_steps && may_update(); ++u) update_once();
+}
+
+void Training::start_episode() {
+  const auto reset = env_->reset(state_.env_rng());
+  guard_.check_values([&] { return at_env_step(); }, "the reset observation", reset.observation);
+  observation_.assign(reset.observation.begin(), reset.observation.end());
+  agent_.observations().update(observation_);
+  if (config_.exploration.sde_resample == config::SdeResample::episode) {
+    agent_.reset_exploration(state_.explore_rng);
+    summary_.exploration_resets += 1;
+  }
+  episode_ = Episode{true, false, 0, 0.0};
+  summary_.episodes_started += 1;
+}
+
+// The episode length is the schedule's, not whatever the environment happens to default to: an environment
+// that cuts earlier or later than asked would train on another schedule without a word.
+void Training::check_episode_length(const envs::StepResult& result) const {
+  const bool limit_reached = episode_.steps >= schedule_.training_episode_steps;
+  if (result.truncated != (limit_reached && !result.terminated) && !(result.truncated && result.terminated)) {
+    throw UserError(fmt::format(
+        "environment '{}' {} the episode after {} steps, but schedule.training_episode_steps = {}: its factory "
+        "does not apply the requested episode length",
+        env_->spec().name, result.truncated ? "truncated" : "did not truncate", episode_.steps,
+        schedule_.training_episode_steps));
+  }
+}
+
+void Training::collect_step(int step_in_rollout) {
+  (void)step_in_rollout;
+  const auto where = [&] { return at_env_step(); };
+  if (!episode_.running) start_episode();
+  const bool warming_up = state_.env_steps < schedule_.learning_starts;
+  if (warming_up && config_.exploration.warmup == config::Warmup::random) {
+    for (double& a : action_) a = uniform_action_(state_.explore_rng);
+  } else {
+    agent_.act(observation_, action_, /*deterministic=*/false, state_.explore_rng);
+    guard_.check_values(where, "the policy's action", action_);
+  }
+  if (config_.exploration.action_noise_std > 0.0)
+    for (double& a : action_) a = std::clamp(a + action_noise_(state_.explore_rng), -1.0, 1.0);
+
+  const envs::StepResult result = env_->step(action_);
+  guard_.check_reward(where, result.reward);
+  guard_.check_values(where, "the observation", result.observation);
+  next_observation_.assign(result.observation.begin(), result.observation.end());
+  episode_.steps += 1;
+  check_episode_length(result);
+  const bool episode_over = result.terminated || result.truncated;
+
+  // Store raw values; normalisation statistics follow the data the agent has seen.
+  buffer_.add({observation_, action_, result.reward, next_observation_, result.terminated, result.truncated});
+  agent_.observations().update(next_observation_);
+  agent_.rewards().update(result.reward, episode_over);
+  state_.env_steps += 1;
+  episode_.episode_return += result.reward;
+  epoch_.epoch_return += result.reward;
+  epoch_.energy_spent_j += result.info.delta_e_j;
+  tank_level_j_ = result.info.tank_level_j;
+  if (result.info.tank_depleted && !episode_.depleted) {
+    episode_.depleted = true;
+    epoch_.depletions += 1;
+  }
+  if (episode_over) {
+    epoch_.episodes += 1;
+    epoch_.episode_return_sum += episode_.episode_return;
+    epoch_.episode_energy_sum_j += result.info.energy_spent_j;
+    epoch_.episode_energy_max_j = std::isnan(epoch_.episode_energy_max_j)
+                                      ? result.info.energy_spent_j
+                                      : std::max(epoch_.episode_energy_max_j, result.info.energy_spent_j);
+    episode_.running = false;
+  }
+  observation_.swap(next_observation_);
+
+  if (options_.log && options_.progress_bar && state_.env_steps % 250 == 0) {
+    const std::int64_t in_epoch = (state_.env_steps - 1) % schedule_.training_episode_steps + 1;
+    *options_.log << fmt::format("\repoch {}/{}  step {}/{}  tank {:.3f} J  depletions {}   ", state_.epoch + 1,
+                                 schedule_.training_episodes, in_epoch, schedule_.training_episode_steps, tank_level_j_,
+                                 epoch_.depletions)
+                  << std::flush;
+  }
+}
+
+void Training::update_once() {
+  buffer_.sample(state_.sample_rng, agent_.learner().batch(), agent_.observations(), agent_.rewards());
+  const UpdateStats stats =
+      agent_.learner().update(learning_rate(config_.sac.actor_lr), learning_rate(config_.sac.critic_lr));
+  guard_.check_update(fmt::format("epoch {}, gradient step {}", state_.epoch + 1, state_.grad_steps + 1), stats);
+  state_.grad_steps += 1;
+  epoch_.updates += 1;
+  epoch_.alpha_sum += stats.alpha;
+  epoch_.actor_loss_sum += stats.actor_loss;
+  epoch_.critic_loss_sum += stats.critic_loss;
+}
+
+// Mean undiscounted return of deterministic episodes (the policy as it would be evaluated), on an environment
+// of its own whose episodes last evaluation.episode_steps.
+double Training::evaluate() {
+  std::mt19937_64 unused(0);
+  const std::uint64_t seed = io::derive_seed(config_.run.seed, 100 + static_cast<std::uint64_t>(state_.epoch));
+  std::vector<double> observation(agent_.observation_size()), action(agent_.action_size());
   double total = 0.0;
-  for (int episode = 0; episode < episodes; ++episode) {
-    const auto reset = env.reset(derive_seed(seed, static_cast<std::uint64_t>(episode)));
+  for (int episode = 0; episode < config_.evaluation.episodes; ++episode) {
+    const auto reset = eval_env_->reset(io::derive_seed(seed, static_cast<std::uint64_t>(episode)));
     observation.assign(reset.observation.begin(), reset.observation.end());
-    for (int step = 0; step < max_steps; ++step) {
+    for (int step = 0; step < config_.evaluation.episode_steps; ++step) {
       const auto where = [&] {
-        return fmt::format("the evaluation after epoch {}, episode {}, step {}", state.epoch, episode + 1, step + 1);
+        return fmt::format("the evaluation after epoch {}, episode {}, step {}", state_.epoch, episode + 1, step + 1);
       };
-      agent.act(observation, action, /*deterministic=*/true, unused);
-      guard.check_values(where, "the policy's action", action);
-      const auto result = env.step(action);
-      guard.check_reward(where, result.reward);
+      agent_.act(observation, action, /*deterministic=*/true, unused);
+      guard_.check_values(where, "the policy's action", action);
+      const auto result = eval_env_->step(action);
+      guard_.check_reward(where, result.reward);
       total += result.reward;
       observation.assign(result.observation.begin(), result.observation.end());
       if (result.terminated || result.truncated) break;
     }
   }
-  return total / episodes;
+  return total / config_.evaluation.episodes;
+}
+
+void Training::end_epoch() {
+  const double epoch_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start_).count();
+  state_.epoch += 1;
+  state_.wall_s += epoch_wall_s;
+  const bool evaluation_due = eval_env_ && state_.epoch % config_.evaluation.every_episodes == 0;
+  const double eval_return = evaluation_due ? evaluate() : kNaN;
+
+  EpochRow row;
+  row.epoch = state_.epoch;
+  row.env_steps = state_.env_steps;
+  row.grad_steps = state_.grad_steps;
+  row.wall_s = state_.wall_s;
+  row.steps_per_s = epoch_wall_s > 0.0 ? schedule_.training_episode_steps / epoch_wall_s : kNaN;
+  row.epoch_return = epoch_.epoch_return;
+  row.episodes = epoch_.episodes;
+  row.mean_episode_return = EpochStats::mean_or_nan(epoch_.episode_return_sum, epoch_.episodes);
+  row.epoch_energy_spent_j = epoch_.energy_spent_j;
+  row.mean_episode_energy_j = EpochStats::mean_or_nan(epoch_.episode_energy_sum_j, epoch_.episodes);
+  row.max_episode_energy_j = epoch_.episode_energy_max_j;
+  row.depletions = epoch_.depletions;
+  row.alpha = EpochStats::mean_or_nan(epoch_.alpha_sum, epoch_.updates);
+  row.actor_loss = EpochStats::mean_or_nan(epoch_.actor_loss_sum, epoch_.updates);
+  row.critic_loss = EpochStats::mean_or_nan(epoch_.critic_loss_sum, epoch_.updates);
+  row.eval_return = eval_return;
+  progress_rows_.push_back(progress_row_text(row));
+  write_progress(options_.run_dir, progress_rows_);
+
+  const bool improved = std::isfinite(eval_return) && eval_return > state_.best_score;
+  if (improved) state_.best_score = eval_return;
+  if (options_.log) {
+    const double eta_s = epoch_wall_s * (schedule_.training_episodes - state_.epoch);
+    const std::string evaluation =
+        evaluation_due ? fmt::format("  eval {:.1f}{}", eval_return, improved ? " (best)" : "") : "";
+    *options_.log << fmt::format("{}epoch {}/{}  {:.0f} steps/s  ETA {:.0f} s  return {:.1f}  episodes {}  "
+                                 "energy {:.3f} J  depletions {}{}\n",
+                                 options_.progress_bar ? "\r" : "", state_.epoch, schedule_.training_episodes,
+                                 row.steps_per_s, eta_s, row.epoch_return, row.episodes, row.epoch_energy_spent_j,
+                                 row.depletions, evaluation)
+                  << std::flush;
+  }
+  save_checkpoints(improved);
+  if (std::isfinite(row.mean_episode_return)) summary_.last_mean_episode_return = row.mean_episode_return;
+  epoch_ = EpochStats{};
+  epoch_start_ = std::chrono::steady_clock::now();
+}
+
+// checkpoints/latest (with the buffer unless disabled) when due, checkpoints/best when the evaluation improved,
+// and policy.pt from the checkpoint the run's users load (evaluation.policy).
+void Training::save_checkpoints(bool improved) {
+  const bool latest_due =
+      state_.epoch % config_.run.checkpoint_every_epochs == 0 || state_.epoch == schedule_.training_episodes;
+  if (latest_due || improved) guard_.check_learner(state_.epoch, agent_.learner());
+  const bool policy_is_best = config_.evaluation.policy == config::RunPolicy::best;
+  const fs::path checkpoints = options_.run_dir / "checkpoints";
+  if (latest_due) {
+    save_checkpoint(checkpoints / "latest", agent_, to_json(state_), config_.run.buffer_checkpoint ? &buffer_ : nullptr);
+    if (!policy_is_best) export_deterministic_actor(agent_, options_.run_dir / kPolicyFile);
+    guard_.checkpoint_written(state_.epoch);
+  }
+  if (improved) {
+    save_checkpoint(checkpoints / "best", agent_, to_json(state_), nullptr);
+    if (policy_is_best) export_deterministic_actor(agent_, options_.run_dir / kPolicyFile);
+  }
+}
+
+TrainSummary Training::summary() const {
+  TrainSummary s = summary_;
+  s.already_complete = already_complete_;
+  s.epochs_done = state_.epoch;
+  s.epochs_total = schedule_.training_episodes;
+  s.env_steps = state_.env_steps;
+  s.grad_steps = state_.grad_steps;
+  s.best_eval_return = std::isfinite(state_.best_score) ? state_.best_score : kNaN;
+  return s;
 }
 
 }  // namespace
 
 TrainSummary train(const config::TrainConfig& config, const TrainOptions& options) {
-  const auto& schedule = config.schedule;
-  std::unique_ptr<envs::Env> env = options.make_env();
-  const envs::EnvSpec& spec = env->spec();
-  const std::size_t obs_size = spec.observation_size, act_size = spec.action_size;
-
-  SacAgent agent(config, obs_size, act_size, derive_seed(config.run.seed, 0));
-  ReplayBuffer buffer(static_cast<std::size_t>(config.sac.buffer_capacity), obs_size, act_size);
-  LoopState state;
-  state.env_rng.seed(derive_seed(config.run.seed, 1));
-  state.sample_rng.seed(derive_seed(config.run.seed, 2));
-  state.explore_rng.seed(derive_seed(config.run.seed, 3));
-  const fs::path checkpoints = options.run_dir / "checkpoints";
-  std::vector<std::string> progress_rows;
-  DivergenceGuard guard(checkpoints, 0);
-  const auto at_env_step = [&] { return fmt::format("epoch {}, env step {}", state.epoch + 1, state.env_steps + 1); };
-  // A run killed before its first checkpoint has nothing to restore: resuming it starts it over.
-  if (options.resume && fs::exists(checkpoints / "latest")) {
-    ReplayBuffer* restore_buffer = checkpoint_has_buffer(checkpoints / "latest") ? &buffer : nullptr;
-    const json trainer_state = load_checkpoint(checkpoints / "latest", agent, restore_buffer);
-    try {
-      from_json(trainer_state, state);
-    } catch (const json::exception& error) {
-      throw UserError(fmt::format("checkpoint {}: the trainer section of agent.json is unusable ({})",
-                                  (checkpoints / "latest").string(), error.what()));
-    }
-    progress_rows = read_progress_rows(options.run_dir / "progress.csv", state.epoch);
-    guard.checkpoint_written(state.epoch);
+  Training run(config, options);
+  if (run.already_complete()) return run.summary();  // nothing to do, nothing rewritten
+  run.start();
+  while (!run.finished()) {
+    run.collect_rollout();
+    run.train_after_rollout();
+    if (run.at_epoch_end()) run.end_epoch();
   }
-  write_progress(options.run_dir / "progress.csv", progress_rows);
-  io::write_file_atomic(options.run_dir / "config.yaml", config::to_yaml(config));  // what this run really uses
-
-  const std::int64_t total_steps = static_cast<std::int64_t>(schedule.epochs) * schedule.steps_per_epoch;
-  auto learning_rate = [&](double initial) {
-    if (config.sac.lr_schedule == "constant") return initial;
-    return initial * std::max(1e-8, 1.0 - static_cast<double>(state.env_steps) / static_cast<double>(total_steps));
-  };
-  SacBatch& batch = agent.learner().batch();
-  const BatchView batch_view{batch.observations.data_ptr<float>(), batch.actions.data_ptr<float>(),
-                             batch.rewards.data_ptr<float>(), batch.continues.data_ptr<float>(),
-                             static_cast<std::size_t>(config.sac.batch_size)};
-  std::unique_ptr<envs::Env> eval_env = config.run.eval_episodes > 0 ? options.make_env() : nullptr;
-  std::uniform_real_distribution<double> uniform_action(-1.0, 1.0);
-  std::normal_distribution<double> action_noise(0.0, config.exploration.action_noise_std);
-
-  std::vector<double> observation(obs_size), next_observation(obs_size), action(act_size);
-  TrainSummary summary;
-  bool episode_running = false, episode_depleted = false;
-  int episode_steps = 0;
-  double episode_return = 0.0;
-  double tank_level_j = config.tank.initial_energy_j;
-
-  for (; state.epoch < schedule.epochs;) {
-    const auto epoch_start = std::chrono::steady_clock::now();
-    EpochStats epoch;
-    for (int k = 0; k < schedule.steps_per_epoch; ++k) {
-      // Collect: a new episode draws its reset seed and gSDE's exploration matrix.
-      if (!episode_running) {
-        const auto reset = env->reset(state.env_rng());
-        guard.check_values(at_env_step, "the reset observation", reset.observation);
-        observation.assign(reset.observation.begin(), reset.observation.end());
-        agent.observations().update(observation);
-        agent.reset_exploration(state.explore_rng);
-        episode_running = true;
-        episode_depleted = false;
-        episode_steps = 0;
-        episode_return = 0.0;
-        summary.episodes_started += 1;
-      }
-      const bool warming_up = state.env_steps < schedule.steps_before_training;
-      if (warming_up && config.exploration.warmup == "random") {
-        for (double& a : action) a = uniform_action(state.explore_rng);
-      } else {
-        agent.act(observation, action, /*deterministic=*/false, state.explore_rng);
-        guard.check_values(at_env_step, "the policy's action", action);
-      }
-      if (config.exploration.action_noise_std > 0.0)
-        for (double& a : action) a = std::clamp(a + action_noise(state.explore_rng), -1.0, 1.0);
-      const envs::StepResult result = env->step(action);
-      guard.check_reward(at_env_step, result.reward);
-      guard.check_values(at_env_step, "the observation", result.observation);
-      next_observation.assign(result.observation.begin(), result.observation.end());
-      episode_steps += 1;
-      const bool truncated = result.truncated || (!result.terminated && episode_steps >= schedule.steps_per_trajectory);
-      const bool episode_over = result.terminated || truncated;
-
-      // Store (raw values; normalisation statistics follow the data the agent has seen).
-      buffer.add({observation, action, result.reward, next_observation, result.terminated, truncated});
-      agent.observations().update(next_observation);
-      agent.rewards().update(result.reward, episode_over);
-      state.env_steps += 1;
-      episode_return += result.reward;
-      epoch.epoch_return += result.reward;
-      epoch.energy_spent_j += result.info.delta_e_j;
-      tank_level_j = result.info.tank_level_j;
-      if (result.info.tank_depleted && !episode_depleted) {
-        episode_depleted = true;
-        epoch.depletions += 1;
-      }
-      if (episode_over) {
-        epoch.episodes += 1;
-        epoch.episode_return_sum += episode_return;
-        epoch.episode_energy_sum_j += result.info.energy_spent_j;
-        episode_running = false;
-      }
-      observation.swap(next_observation);
-
-      // Update: this step's share of the epoch's gradient steps, once warm-up is over.
-      const std::int64_t due = (static_cast<std::int64_t>(k) + 1) * schedule.gradient_steps / schedule.steps_per_epoch -
-                               static_cast<std::int64_t>(k) * schedule.gradient_steps / schedule.steps_per_epoch;
-      const bool training = state.env_steps >= schedule.steps_before_training &&
-                            buffer.size() >= static_cast<std::size_t>(config.sac.batch_size);
-      for (std::int64_t u = 0; training && u < due; ++u) {
-        buffer.sample(state.sample_rng, batch_view, agent.observations(), agent.rewards());
-        const UpdateStats stats = agent.learner().update(learning_rate(config.sac.actor_lr), learning_rate(config.sac.critic_lr));
-        guard.check_update(state, stats);
-        state.grad_steps += 1;
-        epoch.updates += 1;
-        epoch.alpha_sum += stats.alpha;
-        epoch.actor_loss_sum += stats.actor_loss;
-        epoch.critic_loss_sum += stats.critic_loss;
-      }
-      if (options.log && options.progress_bar && (k + 1) % 250 == 0) {
-        *options.log << fmt::format("\repoch {}/{}  step {}/{}  tank {:.3g} J  depletions {}   ", state.epoch + 1,
-                                    schedule.epochs, k + 1, schedule.steps_per_epoch, tank_level_j, epoch.depletions)
-                     << std::flush;
-      }
-    }
-
-    // Log.
-    const double epoch_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start).count();
-    state.epoch += 1;
-    state.wall_s += epoch_wall_s;
-    const double eval_return =
-        eval_env ? evaluate_deterministic(agent, *eval_env, config.run.eval_episodes, schedule.steps_per_trajectory,
-                                          derive_seed(config.run.seed, 100 + static_cast<std::uint64_t>(state.epoch)),
-                                          guard, state)
-                 : kNaN;
-    progress_rows.push_back(progress_row(state, epoch, epoch_wall_s, schedule.steps_per_epoch, eval_return));
-    write_progress(options.run_dir / "progress.csv", progress_rows);
-    const double mean_return = epoch.mean_or_nan(epoch.episode_return_sum, epoch.episodes);
-    if (options.log) {
-      const double eta_s = epoch_wall_s * (schedule.epochs - state.epoch);
-      *options.log << fmt::format("{}epoch {}/{}  {:.0f} steps/s  ETA {:.0f} s  return {:.1f} (episode {:.1f})  "
-                                  "tank {:.3g} J  depletions {}\n",
-                                  options.progress_bar ? "\r" : "", state.epoch, schedule.epochs,
-                                  schedule.steps_per_epoch / epoch_wall_s, eta_s, epoch.epoch_return, mean_return,
-                                  tank_level_j, epoch.depletions)
-                   << std::flush;
-    }
-
-    // Checkpoint: the latest (with the buffer unless disabled), the best by score, and policy.pt.
-    const double score = eval_env ? eval_return : mean_return;
-    const bool improved = std::isfinite(score) && score > state.best_score;
-    if (improved) state.best_score = score;
-    const bool checkpoint_due = state.epoch % config.run.checkpoint_every_epochs == 0 || state.epoch == schedule.epochs;
-    if (checkpoint_due || improved) guard.check_learner(state, agent.learner());
-    if (checkpoint_due) {
-      save_checkpoint(checkpoints / "latest", agent, to_json(state), config.run.buffer_checkpoint ? &buffer : nullptr);
-      export_deterministic_actor(agent, options.run_dir / "policy.pt");
-      guard.checkpoint_written(state.epoch);
-    }
-    if (improved) save_checkpoint(checkpoints / "best", agent, to_json(state), nullptr);
-    if (std::isfinite(mean_return)) summary.last_mean_episode_return = mean_return;
-  }
-  summary.epochs_done = state.epoch;
-  summary.env_steps = state.env_steps;
-  summary.grad_steps = state.grad_steps;
-  summary.exploration_resets = agent.exploration_resets();
-  return summary;
+  return run.summary();
 }
 
 }  // namespace etank::rl

@@ -30,11 +30,6 @@ const char* actuator_name(const mjModel& model, int actuator) {
   return name != nullptr ? name : "(unnamed)";
 }
 
-// MuJoCo's default warning handler prints to stdout and appends to MUJOCO_LOG.TXT in the working directory:
-// a stray file in the user's folder and extra lines beside etank's one-line error. The warnings that matter
-// are counted in mjData::warning and become errors in check_simulation_healthy().
-void drop_mujoco_warning(const char*) {}
-
 // A non-finite observation or reward would be stored in a replay buffer or averaged into a figure without a
 // trace, so it stops the episode here, naming the quantity and the simulated time.
 void require_finite_outputs(const std::string& env_name, double time_s, std::span<const double> observation,
@@ -59,11 +54,6 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
       tank_(options.tank),
       monitor_(options.passivity_tolerance_j) {
   assert(model_ != nullptr);
-  static const bool mujoco_warnings_silenced = [] {
-    mju_user_warning = drop_mujoco_warning;
-    return true;
-  }();
-  (void)mujoco_warnings_silenced;
   // The passivity check needs MuJoCo's own E = potential + kinetic energy, whatever the MJCF says.
   model_->opt.enableflags |= mjENBL_ENERGY;
   data_ = make_data(*model_);

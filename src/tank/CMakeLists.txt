@@ -1,6 +1,7 @@
 add_library(etank_tank
   energy_tank.cpp
   task_energy.cpp
+  tank_mode.cpp
   passivity_monitor.cpp)
 target_include_directories(etank_tank PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_tank PRIVATE etank_warnings)

@@ -3,27 +3,15 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <cmath>
 #include <system_error>
 
 #include "io/error.hpp"
+#include "wrappers/force_text.hpp"
 
 namespace etank::wrappers {
 namespace {
 
-[[noreturn]] void malformed(std::string_view text, std::string_view why) {
-  throw UserError(
-      fmt::format("malformed --force '{}': {} (expected BODY:FX,FY,FZ[@STEP], forces in N)", text, why));
-}
-
-double parse_number(std::string_view text, std::string_view field) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (field.empty() || error != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
-    malformed(text, fmt::format("'{}' is not a finite number", field));
-  }
-  return value;
-}
+constexpr std::string_view kForm = "BODY:FX,FY,FZ[@STEP], forces in N";
 
 int resolve_body(const sim::MujocoEnv& physics, const std::string& body) {
   try {
@@ -36,27 +24,17 @@ int resolve_body(const sim::MujocoEnv& physics, const std::string& body) {
 }  // namespace
 
 ForceFieldConfig parse_force_field(std::string_view text) {
+  const ForceText parsed = parse_force_text(text, '@', "--force", kForm);
   ForceFieldConfig config;
-  const std::size_t colon = text.find(':');
-  if (colon == std::string_view::npos || colon == 0) malformed(text, "missing 'BODY:'");
-  config.body = std::string(text.substr(0, colon));
-  std::string_view rest = text.substr(colon + 1);
-  if (const std::size_t at = rest.find('@'); at != std::string_view::npos) {
-    const std::string_view step = rest.substr(at + 1);
+  config.body = parsed.body;
+  config.force_n = parsed.components;
+  if (parsed.has_tail) {
     int start = 0;
+    const std::string_view step = parsed.tail;
     const auto [end, error] = std::from_chars(step.data(), step.data() + step.size(), start);
-    if (step.empty() || error != std::errc() || end != step.data() + step.size() || start < 0) {
-      malformed(text, fmt::format("step '{}' is not a non-negative integer", step));
-    }
+    if (step.empty() || error != std::errc() || end != step.data() + step.size() || start < 0)
+      malformed_force_text(text, fmt::format("step '{}' is not a non-negative integer", step), "--force", kForm);
     config.start_step = start;
-    rest = rest.substr(0, at);
-  }
-  for (int axis = 0; axis < 3; ++axis) {
-    const std::size_t comma = rest.find(',');
-    if ((axis < 2) != (comma != std::string_view::npos))
-      malformed(text, "need exactly three force components");
-    config.force_n[axis] = parse_number(text, rest.substr(0, comma));
-    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
   }
   return config;
 }

@@ -2,16 +2,43 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
 #include "io/error.hpp"
+#include "wrappers/force_text.hpp"
 
 namespace etank::wrappers {
+
+PeriodicForce parse_periodic_force(std::string_view text) {
+  constexpr std::string_view kForm = "BODY:FX,FY,FZ~HZ: amplitude vector in N, frequency in Hz";
+  const ForceText parsed = parse_force_text(text, '~', "--force-periodic", kForm);
+  if (!parsed.has_tail) malformed_force_text(text, "missing '~HZ'", "--force-periodic", kForm);
+  PeriodicForce force;
+  force.body = parsed.body;
+  const auto& f = parsed.components;
+  force.amplitude_n = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  if (force.amplitude_n > 0.0)
+    for (int axis = 0; axis < 3; ++axis) force.direction[axis] = f[axis] / force.amplitude_n;
+  const std::string_view hz = parsed.tail;
+  double frequency = 0.0;
+  const auto [end, error] = std::from_chars(hz.data(), hz.data() + hz.size(), frequency);
+  if (hz.empty() || error != std::errc() || end != hz.data() + hz.size() || !std::isfinite(frequency) || frequency < 0.0)
+    malformed_force_text(text, fmt::format("frequency '{}' is not a finite number >= 0", hz), "--force-periodic", kForm);
+  force.frequency_hz = frequency;
+  return force;
+}
+
+std::string to_string(const PeriodicForce& force) {
+  return fmt::format("{}:{},{},{}~{}", force.body, force.amplitude_n * force.direction[0],
+                     force.amplitude_n * force.direction[1], force.amplitude_n * force.direction[2], force.frequency_hz);
+}
 
 PeriodicForceField::PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics,
                                        const PeriodicForce& force)
     : EnvWrapper(std::move(inner)), physics_(physics), body_id_(physics.body_id(force.body)), force_(force) {
+  if (body_id_ == 0) throw UserError("--force-periodic: the world body cannot be pushed; name a moving body");
   if (!std::isfinite(force.amplitude_n) || force.amplitude_n < 0.0) {
     throw UserError(fmt::format("force field amplitude {} N: must be finite and >= 0", force.amplitude_n));
   }

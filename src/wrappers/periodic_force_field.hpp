@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "sim/mujoco_env.hpp"
 #include "wrappers/wrapper.hpp"
@@ -20,6 +21,11 @@ struct PeriodicForce {
   double amplitude_n = 20.0;
   double frequency_hz = 1.0;
 };
+
+// Parses "BODY:FX,FY,FZ~HZ": the force amplitude vector [N] (world frame) and the frequency [Hz], i.e.
+// F(t) = (FX, FY, FZ) · sin(2π·HZ·t). Throws UserError quoting the text and the expected form.
+PeriodicForce parse_periodic_force(std::string_view text);
+std::string to_string(const PeriodicForce& force);
 
 // F_k = A sin(2π f t_k) · direction at agent step k (t_k = k · control_dt), on the body's centre of mass.
 class PeriodicForceField final : public EnvWrapper {

@@ -1,29 +1,40 @@
 // SAC really learns the paper's Pendulum, with the tank off and with Extended Termination — in CI.
 //
-// Budget: 15 000 env steps (6 epochs of 2500) with one gradient step per env step, [64, 64] networks,
-// batch 128 — about 1.5 min per run on 2 cores. Table I's schedule (200 epochs, one update per 5 steps,
-// τ = 0.003 every 5 steps) needs ~100× more; these overrides keep SAC + gSDE and change only its speed:
+// Robust to the floating-point path. The rounding of the GEMM kernel (OpenBLAS picks Haswell or an AVX-512
+// kernel by machine and environment), the thread count and the compiler change the learning trajectory, so
+// the outcome of one seed is not a property of the code: seed 0 with Extended Termination returned 365.5
+// with the Haswell kernel and 435.6 with the AVX-512 one on the same machine. Each test therefore trains
+// kSeeds.size() seeds and requires kRequiredSeeds of them to clear the bar: a learner that works clears it
+// on most seeds whatever the kernel, one that does not swing up clears it on none.
+//
+// Budget per seed: kEpochs × 2500 env steps with one gradient step per env step, [64, 64] networks, batch
+// 128. Table I's schedule needs ~30× more; these overrides keep SAC + gSDE and change only its speed:
 // τ = 0.01 every step, learning rates 1e-3, gSDE log σ initialised to −1 (more exploration early), raw
 // rewards (they already lie in (0, 1]).
 //
-// Threshold: deterministic evaluation return ≥ 400 of 500 per 500-step episode, mean of 5 episodes. Hanging
+// Bar: deterministic evaluation return ≥ kThreshold of 500 per 500-step episode, mean of 5 episodes. Hanging
 // down scores ≈ 167 (r = 1/3 per step), spinning with constant torque ≈ 270; above 400 the rod must be
 // swung up within ~2 s and held near the top (r ≈ 0.95) for the rest of the episode.
 //
-// Under sanitizers (ETANK_SANITIZED, ~7× slower) the budget is halved to 3 epochs and the bar is 250: the
-// policy must pump energy into the swing, well above hanging (167). Measured with seed 0 in Release at 3
-// epochs: 289 (tank off), 322 (Extended Termination).
+// Under sanitizers (ETANK_SANITIZED, ~7× slower) the budget is halved and the bar is 250: the policy must
+// pump energy into the swing, well above hanging (167).
+//
+// Per-seed returns on both kernels (the figures these constants were chosen from) are in the note of the
+// commit that set them and in docs/results/learning-test.md.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "config/train_config.hpp"
 #include "envs/registry.hpp"
 #include "rl/sac_policy.hpp"
-#include "rl/threads.hpp"
+#include "runtime/blas.hpp"
 #include "rl/trainer.hpp"
 
 namespace etank::rl {
@@ -31,10 +42,12 @@ namespace {
 namespace fs = std::filesystem;
 
 bool sanitized() { return std::getenv("ETANK_SANITIZED") != nullptr; }
-const int kEpochs = sanitized() ? 3 : 6;
+const int kEpochs = sanitized() ? 3 : 10;
 const double kThreshold = sanitized() ? 250.0 : 400.0;
+constexpr std::array<std::uint64_t, 3> kSeeds = {0, 1, 2};
+constexpr int kRequiredSeeds = 2;
 
-config::TrainConfig learning_config(const std::vector<std::string>& extra) {
+config::TrainConfig learning_config(std::uint64_t seed, const std::vector<std::string>& extra) {
   std::vector<std::string> overrides{
       "sac.hidden_layers=[64,64]",      "sac.batch_size=128",
       "sac.lr_schedule=constant",       "sac.actor_lr=0.001",
@@ -42,7 +55,7 @@ config::TrainConfig learning_config(const std::vector<std::string>& extra) {
       "sac.target_update_period=1",     "schedule.epochs=" + std::to_string(kEpochs),
       "schedule.steps_before_training=1000", "schedule.gradient_steps=2500",
       "normalization.rewards=false",    "exploration.action_noise_std=0",
-      "exploration.log_std_init=-1",    "run.seed=0",
+      "exploration.log_std_init=-1",    "run.seed=" + std::to_string(seed),
       "run.checkpoint_every_epochs=" + std::to_string(kEpochs)};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return config::load_train_config(std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml", overrides);
@@ -57,9 +70,17 @@ envs::EnvConfig env_config(const config::TrainConfig& c) {
   return e;
 }
 
-double train_and_evaluate(const config::TrainConfig& config, const std::string& name, int* depletions) {
-  set_math_threads(1);
-  const fs::path dir = fs::temp_directory_path() / ("etank_learning_" + name + "_" + std::to_string(::getpid()));
+struct SeedOutcome {
+  std::uint64_t seed = 0;
+  double mean_return = 0.0;
+  int depleted_steps = 0;
+};
+
+SeedOutcome train_and_evaluate(const config::TrainConfig& config, const std::string& name) {
+  runtime::set_blas_threads(1);
+  const fs::path dir = fs::temp_directory_path() /
+                       ("etank_learning_" + name + "_" + std::to_string(config.run.seed) + "_" +
+                        std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "checkpoints");
   const envs::EnvConfig env = env_config(config);
@@ -71,8 +92,8 @@ double train_and_evaluate(const config::TrainConfig& config, const std::string& 
   auto eval_env = envs::make_env(env);
   auto policy = load_run_policy(dir, eval_env->spec(), 0);
   std::vector<double> observation, action(eval_env->spec().action_size);
+  SeedOutcome outcome{config.run.seed, 0.0, 0};
   double total = 0.0;
-  *depletions = 0;
   const int episodes = 5;
   for (int episode = 0; episode < episodes; ++episode) {
     const auto reset = eval_env->reset(1000 + episode);
@@ -83,29 +104,48 @@ double train_and_evaluate(const config::TrainConfig& config, const std::string& 
       const auto result = eval_env->step(action);
       total += result.reward;
       observation.assign(result.observation.begin(), result.observation.end());
-      if (result.info.tank_depleted) ++*depletions;
+      if (result.info.tank_depleted) ++outcome.depleted_steps;
       if (result.terminated || result.truncated) break;
     }
   }
   fs::remove_all(dir);
-  std::printf("%s: mean deterministic return %.1f over %d episodes\n", name.c_str(), total / episodes, episodes);
-  return total / episodes;
+  outcome.mean_return = total / episodes;
+  std::printf("%s seed %llu: mean deterministic return %.1f over %d episodes (%d depleted steps)\n", name.c_str(),
+              static_cast<unsigned long long>(outcome.seed), outcome.mean_return, episodes, outcome.depleted_steps);
+  std::fflush(stdout);
+  return outcome;
+}
+
+std::vector<SeedOutcome> train_every_seed(const std::string& name, const std::vector<std::string>& extra) {
+  std::vector<SeedOutcome> outcomes;
+  for (std::uint64_t seed : kSeeds) outcomes.push_back(train_and_evaluate(learning_config(seed, extra), name));
+  return outcomes;
+}
+
+int seeds_clearing_the_bar(const std::vector<SeedOutcome>& outcomes) {
+  int count = 0;
+  for (const SeedOutcome& outcome : outcomes) count += outcome.mean_return >= kThreshold ? 1 : 0;
+  return count;
 }
 
 TEST(LearningTest, SwingsUpAndHoldsWithTheTankOff) {
-  int depletions = 0;
-  const double mean_return = train_and_evaluate(learning_config({}), "off", &depletions);
-  EXPECT_GE(mean_return, kThreshold);
+  const auto outcomes = train_every_seed("off", {});
+  EXPECT_GE(seeds_clearing_the_bar(outcomes), kRequiredSeeds)
+      << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
 }
 
 TEST(LearningTest, SwingsUpAndHoldsWithExtendedTermination) {
   // e0 = 100 J: generous against the ≈ 10–20 J a swing-up-and-hold spends, yet random early episodes can
   // deplete (and then terminate); the evaluation runs in the same Extended Termination environment.
-  int depletions = 0;
-  const double mean_return = train_and_evaluate(
-      learning_config({"tank.mode=extended_termination", "tank.initial_energy_j=100"}), "et", &depletions);
-  EXPECT_GE(mean_return, kThreshold);
-  EXPECT_EQ(depletions, 0) << "the learned policy should fit well inside e0";
+  const auto outcomes = train_every_seed("et", {"tank.mode=extended_termination", "tank.initial_energy_j=100"});
+  EXPECT_GE(seeds_clearing_the_bar(outcomes), kRequiredSeeds)
+      << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
+  for (const SeedOutcome& outcome : outcomes) {
+    if (outcome.mean_return >= kThreshold) {
+      EXPECT_EQ(outcome.depleted_steps, 0) << "seed " << outcome.seed << ": a policy that swings up and holds "
+                                           << "should fit well inside e0 = 100 J";
+    }
+  }
 }
 
 }  // namespace

@@ -18,7 +18,7 @@
 #include "io/error.hpp"
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
-#include "rl/threads.hpp"
+#include "runtime/blas.hpp"
 #include "rl/trainer.hpp"
 #include "toy_env.hpp"
 
@@ -73,7 +73,7 @@ std::string read_bytes(const fs::path& path) {
 class TrainerGuardTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    set_math_threads(1);
+    runtime::set_blas_threads(1);
     root_ = fs::temp_directory_path() / ("etank_trainer_guard_test_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "checkpoints");

@@ -7,7 +7,7 @@
 #include "config/train_config.hpp"
 #include "io/csv.hpp"
 #include "io/error.hpp"
-#include "rl/threads.hpp"
+#include "runtime/blas.hpp"
 #include "rl/trainer.hpp"
 #include "toy_env.hpp"
 
@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 class TrainerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    set_math_threads(1);
+    runtime::set_blas_threads(1);
     root_ = fs::temp_directory_path() / ("etank_trainer_test_" + std::to_string(::getpid()));
     fs::remove_all(root_);
   }
