@@ -88,7 +88,7 @@ void BM_DoorRawTransducer(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorRawTransducer)->Unit(benchmark::kMillisecond);
 
-std::unique_ptr<envs::Env> make_door(envs::TankMode mode) {
+std::unique_ptr<envs::Env> make_door(tank::TankMode mode) {
   envs::EnvConfig config;
   config.name = "door";
   config.tank_mode = mode;
@@ -97,9 +97,9 @@ std::unique_ptr<envs::Env> make_door(envs::TankMode mode) {
 }
 
 void BM_DoorEnv(benchmark::State& state) {
-  const auto mode = static_cast<envs::TankMode>(state.range(0));
+  const auto mode = static_cast<tank::TankMode>(state.range(0));
   auto env = make_door(mode);
-  state.SetLabel(std::string(envs::to_string(mode)));
+  state.SetLabel(std::string(tank::to_string(mode)));
   const std::vector<double> actions = episode_actions();
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -113,12 +113,12 @@ void BM_DoorEnv(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kEpisodeSteps);
 }
 BENCHMARK(BM_DoorEnv)
-    ->Arg(static_cast<int>(envs::TankMode::off))
-    ->Arg(static_cast<int>(envs::TankMode::inference))
+    ->Arg(static_cast<int>(tank::TankMode::off))
+    ->Arg(static_cast<int>(tank::TankMode::inference))
     ->Unit(benchmark::kMillisecond);
 
 void BM_DoorExpertEpisode(benchmark::State& state) {
-  auto env = make_door(envs::TankMode::inference);
+  auto env = make_door(tank::TankMode::inference);
   envs::DoorExpert expert(sim::find_asset(envs::kDoorAsset));
   std::vector<double> observation, action(kArmJoints);
   std::uint64_t seed = 0;

@@ -38,24 +38,26 @@ void fill_batch(rl::SacBatch& batch) {
   batch.continues.fill_(1.0f);
 }
 
+rl::SacSettings pendulum_settings() { return rl::sac_settings(pendulum_config(), 3, 1); }
+
 void SacUpdate(benchmark::State& state) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
-  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
-  fill_batch(agent.learner().batch());
-  for (auto _ : state) benchmark::DoNotOptimize(agent.learner().update(1e-4, 1e-4));
+  rl::SacLearner learner(pendulum_settings(), 0);
+  fill_batch(learner.batch_tensors());
+  for (auto _ : state) benchmark::DoNotOptimize(learner.update(1e-4, 1e-4));
 }
 BENCHMARK(SacUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void ReferenceUpdate(benchmark::State& state) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
-  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
-  fill_batch(agent.learner().batch());
-  rl::ReferenceSac reference(agent.learner());
+  rl::SacLearner learner(pendulum_settings(), 0);
+  fill_batch(learner.batch_tensors());
+  rl::ReferenceSac reference(learner);
   auto generator = at::make_generator<at::CPUGeneratorImpl>(5);
-  const auto shape = agent.learner().noise_shape();
+  const auto shape = learner.noise_shape();
   for (auto _ : state) {
     const torch::Tensor noise = torch::randn(shape, generator);
-    benchmark::DoNotOptimize(reference.update_with_noise(agent.learner().batch(), noise, 1e-4, 1e-4));
+    benchmark::DoNotOptimize(reference.update_with_noise(learner.batch_tensors(), noise, 1e-4, 1e-4));
   }
 }
 BENCHMARK(ReferenceUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
@@ -84,9 +86,7 @@ void run_steps(benchmark::State& state, bool with_update) {
   auto reset = env->reset(0);
   observation.assign(reset.observation.begin(), reset.observation.end());
   agent.reset_exploration(rng);
-  rl::SacBatch& batch = agent.learner().batch();
-  const rl::BatchView view{batch.observations.data_ptr<float>(), batch.actions.data_ptr<float>(),
-                           batch.rewards.data_ptr<float>(), batch.continues.data_ptr<float>(), 256};
+  const rl::BatchView view = agent.learner().batch();
   for (int i = 0; i < 512; ++i) buffer.add({observation, action, 0.5, observation, false, false});
   for (auto _ : state) {
     agent.act(observation, action, false, rng);

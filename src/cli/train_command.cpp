@@ -48,8 +48,8 @@ const std::vector<std::string> kSettingFlags = {"--config", "--out",       "--se
 config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* command) {
   for (const std::string& flag : kSettingFlags) {
     if (given(command, flag))
-      throw UserError(fmt::format("--resume continues {} exactly as recorded in its config.yaml, so {} cannot "
-                                  "change it; start a new run with --out to train differently (with --resume only "
+      throw UserError(fmt::format("--resume continues {} exactly as recorded in its config.yaml: {} would change "
+                                  "the run; start a new run with --out to train differently (with --resume only "
                                   "--threads and --set schedule.training_episodes=N are accepted)",
                                   o.resume, flag));
   }

@@ -41,6 +41,9 @@ class SacAgent {
   std::size_t observation_size() const { return observation_size_; }
   std::size_t action_size() const { return action_size_; }
   bool gsde() const { return gsde_; }
+  // Drops the normal distribution's cached second deviate, so that the draws after this point depend on the
+  // random engine's state alone (the trainer calls it where it checkpoints: a resumed run draws the same).
+  void discard_cached_noise() { unit_normal_.reset(); }
   std::int64_t exploration_resets() const { return exploration_resets_; }
 
  private:

@@ -99,7 +99,7 @@ void record_session(const fs::path& run_dir, int starting_epoch) {
 fs::path run_policy_checkpoint(const fs::path& run_dir, const config::TrainConfig& config) {
   const bool best = config.evaluation.policy == config::RunPolicy::best;
   const fs::path chosen = run_dir / "checkpoints" / (best ? "best" : "latest");
-  if (!fs::exists(chosen / "manifest.json")) {
+  if (!fs::exists(chosen)) {  // a directory without its manifest is for load_checkpoint to name
     throw UserError(fmt::format(
         "{}: the run's policy is its {} checkpoint (evaluation.policy = {}), which does not exist yet{}; name "
         "{}/checkpoints/{} to use the other one",

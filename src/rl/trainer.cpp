@@ -364,6 +364,10 @@ void Training::end_epoch() {
                                  row.depletions, evaluation)
                   << std::flush;
   }
+  // Checkpoints hold the random engines, not the distributions' cached deviates: drop those here so that a run
+  // resumed from this point draws exactly what an uninterrupted one does.
+  action_noise_.reset();
+  agent_.discard_cached_noise();
   save_checkpoints(improved);
   if (std::isfinite(row.mean_episode_return)) summary_.last_mean_episode_return = row.mean_episode_return;
   epoch_ = EpochStats{};

@@ -32,9 +32,10 @@ constexpr std::uint64_t kKillSeed = 20240607;
 std::string tiny_config_yaml() {
   return "env: {name: pendulum}\n"
          "sac: {hidden_layers: [16], batch_size: 16, buffer_capacity: 4000}\n"
-         "schedule: {epochs: " + std::to_string(kEpochs) +
-         ", steps_per_epoch: 200, steps_per_trajectory: 100, steps_before_training: 100, gradient_steps: 40}\n"
-         "run: {checkpoint_every_epochs: 1, eval_episodes: 1}\n";
+         "schedule: {training_episodes: " + std::to_string(kEpochs) +
+         ", training_episode_steps: 200, train_freq: 100, learning_starts: 100, gradient_steps: 20}\n"
+         "evaluation: {every_episodes: 1, episodes: 1, episode_steps: 100}\n"
+         "run: {checkpoint_every_epochs: 1}\n";
 }
 
 pid_t spawn_etank(const std::vector<std::string>& arguments, const fs::path& log) {

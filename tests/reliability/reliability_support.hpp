@@ -54,11 +54,13 @@ inline config::TrainConfig tiny_train_config() {
   config.sac.hidden_layers = {8};
   config.sac.batch_size = 8;
   config.sac.buffer_capacity = 64;
-  config.schedule.epochs = 2;
-  config.schedule.steps_per_epoch = 20;
-  config.schedule.steps_per_trajectory = 10;
-  config.schedule.steps_before_training = 10;
+  config.schedule.training_episodes = 2;
+  config.schedule.training_episode_steps = 20;
+  config.schedule.train_freq = 10;
+  config.schedule.learning_starts = 10;
   config.schedule.gradient_steps = 5;
+  config.evaluation.every_episodes = 0;
+  config.evaluation.policy = config::RunPolicy::last;  // the directory holds checkpoints/latest only
   return config;
 }
 

@@ -1,5 +1,7 @@
 // Checkpoints: a round trip restores the agent exactly; damaged files are clear errors.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <torch/torch.h>
 
 #include <filesystem>
@@ -27,14 +29,25 @@ void train_a_little(SacAgent& agent) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> normal;
   for (int i = 0; i < 30; ++i) agent.observations().update(std::vector<double>{normal(rng), normal(rng), 2 + normal(rng)});
-  auto generator = at::make_generator<at::CPUGeneratorImpl>(11);
+  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
   for (int step = 0; step < 3; ++step) {
-    SacBatch& batch = agent.learner().batch();
-    batch.observations.normal_(0.0, 1.0, generator);
-    batch.actions.uniform_(-1.0, 1.0, generator);
-    batch.rewards.uniform_(0.0, 1.0, generator);
+    const BatchView batch = agent.learner().batch();
+    const std::size_t b = batch.batch_size;
+    for (std::size_t i = 0; i < 2 * b * agent.observation_size(); ++i) batch.observations[i] = uniform(rng);
+    for (std::size_t i = 0; i < b * agent.action_size(); ++i) batch.actions[i] = uniform(rng);
+    for (std::size_t i = 0; i < b; ++i) batch.rewards[i] = 0.5f + 0.5f * uniform(rng);
     agent.learner().update(1e-3, 1e-3);
   }
+}
+
+// Copies one learner's batch into another's (same sizes).
+void copy_batch(SacAgent& from, SacAgent& to) {
+  const BatchView a = from.learner().batch(), b = to.learner().batch();
+  const std::size_t rows = a.batch_size;
+  std::copy_n(a.observations, 2 * rows * from.observation_size(), b.observations);
+  std::copy_n(a.actions, rows * from.action_size(), b.actions);
+  std::copy_n(a.rewards, rows, b.rewards);
+  std::copy_n(a.continues, rows, b.continues);
 }
 
 class CheckpointTest : public ::testing::Test {
@@ -76,9 +89,7 @@ TEST_F(CheckpointTest, RoundTripGivesIdenticalActionsAndUpdates) {
     EXPECT_EQ(x[0], y[0]);
   }
   // The optimiser moments, counters and generator came back too: the next update is the same.
-  restored.learner().batch().observations.copy_(agent.learner().batch().observations);
-  restored.learner().batch().actions.copy_(agent.learner().batch().actions);
-  restored.learner().batch().rewards.copy_(agent.learner().batch().rewards);
+  copy_batch(agent, restored);
   const UpdateStats s1 = agent.learner().update(1e-3, 1e-3);
   const UpdateStats s2 = restored.learner().update(1e-3, 1e-3);
   EXPECT_EQ(s1.critic_loss, s2.critic_loss);

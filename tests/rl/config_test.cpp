@@ -1,6 +1,7 @@
 // The training configuration: presets hold Table I, overrides apply, and every mistake names its key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "config/train_config.hpp"
@@ -28,14 +29,26 @@ TEST(ConfigTest, PendulumPresetHoldsTableI) {
   EXPECT_DOUBLE_EQ(c.sac.critic_lr, 0.005);
   EXPECT_DOUBLE_EQ(c.sac.tau, 0.003);
   EXPECT_EQ(c.sac.batch_size, 256);
-  EXPECT_EQ(c.schedule.epochs, 200);
-  EXPECT_EQ(c.schedule.steps_per_epoch, 2500);
-  EXPECT_EQ(c.schedule.steps_per_trajectory, 500);
-  EXPECT_EQ(c.schedule.steps_before_training, 2500);
+  // Table I read as the authors ran it (SB3): 200 training episodes of 2500 steps, rollouts of 500 steps each
+  // followed by 500 updates (one per env step), best of periodic 500-step deterministic evaluations.
+  EXPECT_EQ(c.schedule.training_episodes, 200);
+  EXPECT_EQ(c.schedule.training_episode_steps, 2500);
+  EXPECT_EQ(c.schedule.train_freq, 500);
+  EXPECT_EQ(c.schedule.learning_starts, 2500);
   EXPECT_EQ(c.sac.target_update_period, 5);
   EXPECT_EQ(c.schedule.gradient_steps, 500);
+  EXPECT_EQ(c.schedule.update_order, UpdateOrder::after_rollout);
+  EXPECT_EQ(c.total_env_steps(), 500000);
+  EXPECT_EQ(c.evaluation.every_episodes, 20);
+  EXPECT_EQ(c.evaluation.episodes, 1);
+  EXPECT_EQ(c.evaluation.episode_steps, 500);
+  EXPECT_EQ(c.evaluation.policy, RunPolicy::best);
   EXPECT_EQ(c.sac.hidden_layers, (std::vector<int>{256, 256}));
-  EXPECT_EQ(c.exploration.mode, "gsde");
+  EXPECT_EQ(c.exploration.mode, ExplorationMode::gsde);
+  EXPECT_EQ(c.exploration.sde_resample, SdeResample::rollout);
+  EXPECT_DOUBLE_EQ(c.exploration.action_noise_std, 0.1);
+  EXPECT_DOUBLE_EQ(c.normalization.observation_clip, 1.0);
+  EXPECT_EQ(c.sac.lr_schedule, LrSchedule::linear);
   EXPECT_TRUE(c.sac.target_entropy_auto);
 }
 
@@ -46,12 +59,12 @@ TEST(ConfigTest, DoorPresetHoldsTableI) {
   EXPECT_DOUBLE_EQ(c.sac.critic_lr, 0.0005);
   EXPECT_DOUBLE_EQ(c.sac.tau, 0.005);
   EXPECT_EQ(c.sac.batch_size, 128);
-  EXPECT_EQ(c.schedule.epochs, 2000);
-  EXPECT_EQ(c.schedule.steps_per_epoch, 2500);
-  EXPECT_EQ(c.schedule.steps_per_trajectory, 500);
-  EXPECT_EQ(c.schedule.steps_before_training, 3300);
+  EXPECT_EQ(c.schedule.training_episodes, 2000);
+  EXPECT_EQ(c.schedule.training_episode_steps, 2500);
+  EXPECT_EQ(c.schedule.train_freq, 500);
+  EXPECT_EQ(c.schedule.learning_starts, 3300);
   EXPECT_EQ(c.sac.target_update_period, 5);
-  EXPECT_EQ(c.schedule.gradient_steps, 1000);
+  EXPECT_EQ(c.schedule.gradient_steps, 1000);  // two updates per env step
   EXPECT_EQ(c.sac.hidden_layers, (std::vector<int>{256, 256}));
 }
 
@@ -60,7 +73,7 @@ TEST(ConfigTest, OverridesApplyWithYamlValues) {
       kPendulum, {"sac.batch_size=64", "sac.hidden_layers=[32, 16]", "tank.mode=extended_termination", "run.seed=7"});
   EXPECT_EQ(c.sac.batch_size, 64);
   EXPECT_EQ(c.sac.hidden_layers, (std::vector<int>{32, 16}));
-  EXPECT_EQ(c.tank.mode, "extended_termination");
+  EXPECT_EQ(c.tank.mode, tank::TankMode::extended_termination);
   EXPECT_EQ(c.run.seed, 7u);
 }
 
@@ -94,7 +107,13 @@ TEST(ConfigTest, OutOfRangeValuesNameTheKey) {
   EXPECT_NE(batch.find("sac.buffer_capacity (100)"), std::string::npos) << batch;
   EXPECT_NE(error_of({"sac.gamma=1.5"}).find("sac.gamma"), std::string::npos);
   EXPECT_NE(error_of({"sac.tau=0"}).find("sac.tau"), std::string::npos);
-  EXPECT_NE(error_of({"schedule.epochs=0"}).find("schedule.epochs"), std::string::npos);
+  EXPECT_NE(error_of({"schedule.training_episodes=0"}).find("schedule.training_episodes"), std::string::npos);
+  EXPECT_NE(error_of({"schedule.train_freq=300"}).find("must divide schedule.training_episode_steps"),
+            std::string::npos);
+  EXPECT_NE(error_of({"evaluation.every_episodes=0"}).find("evaluation.policy"), std::string::npos);
+  EXPECT_NE(error_of({"tank.mode=on"}).find("tank.mode = 'on': must be one of off, inference, "
+                                            "extended_termination, extended_state"),
+            std::string::npos);
   EXPECT_NE(error_of({"run.threads=-1"}).find("run.threads"), std::string::npos);
   EXPECT_NE(error_of({"exploration.mode=boltzmann"}).find("exploration.mode"), std::string::npos);
   EXPECT_NE(error_of({"tank.initial_energy_j=-1"}).find("tank.initial_energy_j"), std::string::npos);
@@ -108,6 +127,37 @@ TEST(ConfigTest, MalformedOverridesAndFilesAreErrors) {
   EXPECT_THROW(parse_train_config("- just\n- a list\n", "inline"), UserError);
 }
 
+TEST(ConfigTest, KeysOfTheOldScheduleAreRefusedNamingTheirReplacement) {
+  const std::string epochs = error_of({"schedule.epochs=20"});
+  EXPECT_NE(epochs.find("schedule.epochs belongs to an older schedule and was replaced by schedule.training_episodes"),
+            std::string::npos) << epochs;
+  EXPECT_NE(error_of({"schedule.steps_per_trajectory=2500"}).find("replaced by schedule.train_freq"), std::string::npos);
+  EXPECT_NE(error_of({"schedule.steps_before_training=10"}).find("replaced by schedule.learning_starts"),
+            std::string::npos);
+  EXPECT_NE(error_of({"run.eval_episodes=3"}).find("replaced by evaluation.episodes"), std::string::npos);
+}
+
+TEST(ConfigTest, TheEnvironmentIsPartOfTheRunConfig) {
+  const TrainConfig c = load_train_config(kPendulum, {"env.force=\"rod:0,2,0@100\"", "tank.rule=exact",
+                                                      "tank.max_energy_j=2e6", "env.passivity_tolerance_j=1e-5"});
+  ASSERT_TRUE(c.env.force.has_value());
+  EXPECT_EQ(*c.env.force, "rod:0,2,0@100");
+  ASSERT_TRUE(c.tank.max_energy_j.has_value());
+  EXPECT_DOUBLE_EQ(*c.tank.max_energy_j, 2e6);
+  const TrainConfig back = parse_train_config(to_yaml(c), "resolved");
+  EXPECT_EQ(back.env.force, c.env.force);
+  EXPECT_EQ(back.tank.max_energy_j, c.tank.max_energy_j);
+  EXPECT_DOUBLE_EQ(back.env.passivity_tolerance_j, 1e-5);
+  EXPECT_FALSE(load_train_config(kPendulum).env.force.has_value());
+  EXPECT_NE(error_of({"tank.max_energy_j=5"}).find("tank.max_energy_j"), std::string::npos);
+}
+
+TEST(ConfigTest, AnInfiniteObservationClipReadsBack) {
+  const TrainConfig c = load_train_config(kPendulum, {"normalization.observation_clip=.inf"});
+  EXPECT_TRUE(std::isinf(c.normalization.observation_clip));
+  EXPECT_TRUE(std::isinf(parse_train_config(to_yaml(c), "resolved").normalization.observation_clip));
+}
+
 TEST(ConfigTest, ResolvedYamlReadsBackToTheSameConfig) {
   const TrainConfig c = load_train_config(kPendulum, {"sac.tau=0.0123456789", "sac.hidden_layers=[7,9]"});
   const std::string yaml = to_yaml(c);
@@ -115,12 +165,18 @@ TEST(ConfigTest, ResolvedYamlReadsBackToTheSameConfig) {
   EXPECT_DOUBLE_EQ(parse_train_config(yaml, "resolved").sac.tau, 0.0123456789);
 }
 
-TEST(ConfigTest, ResumeCompatibility) {
+TEST(ConfigTest, ResumeAcceptsOnlyMoreTrainingEpisodes) {
   const TrainConfig saved = load_train_config(kPendulum);
-  EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"schedule.epochs=300"})), "");
-  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.hidden_layers=[64]"})).find("hidden_layers"),
+  EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"schedule.training_episodes=300"})), "");
+  EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"run.threads=2"})), "");
+  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.hidden_layers=[64]"})).find("sac.hidden_layers"),
             std::string::npos);
-  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"schedule.epochs=10"})).find("schedule.epochs"),
+  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.tau=0.1"})).find("sac.tau"),
+            std::string::npos);
+  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"env.force=\"rod:0,1,0\""})).find("env.force"),
+            std::string::npos);
+  EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"schedule.training_episodes=10"}))
+                .find("schedule.training_episodes"),
             std::string::npos);
 }
 

@@ -97,7 +97,7 @@ TEST(SacStepTest, EntropyCoefficientMovesTowardsTheTargetEntropy) {
     SacSettings settings = tiny();
     settings.target_entropy = target_entropy;
     SacLearner learner(settings, 5);
-    fill(learner.batch(), 9);
+    fill(learner.batch_tensors(), 9);
     const double before = learner.log_alpha().item<double>();
     learner.update(1e-2, 1e-3);
     const double after = learner.log_alpha().item<double>();
@@ -117,7 +117,7 @@ TEST(SacStepTest, SoftUpdateEveryPeriodWithCoefficientTau) {
   };
   const torch::Tensor initial_target = flat(learner.critic_target()->parameters());
   for (int step = 1; step <= 3; ++step) {
-    fill(learner.batch(), 20 + step);
+    fill(learner.batch_tensors(), 20 + step);
     learner.update(1e-3, 1e-2);
     const torch::Tensor target = flat(learner.critic_target()->parameters());
     if (step < 3) {

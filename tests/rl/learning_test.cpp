@@ -52,22 +52,19 @@ config::TrainConfig learning_config(std::uint64_t seed, const std::vector<std::s
       "sac.hidden_layers=[64,64]",      "sac.batch_size=128",
       "sac.lr_schedule=constant",       "sac.actor_lr=0.001",
       "sac.critic_lr=0.001",            "sac.tau=0.01",
-      "sac.target_update_period=1",     "schedule.epochs=" + std::to_string(kEpochs),
-      "schedule.steps_before_training=1000", "schedule.gradient_steps=2500",
-      "normalization.rewards=false",    "exploration.action_noise_std=0",
+      "sac.target_update_period=1",
+      // kEpochs × 2500 env steps as 500-step episodes, one update per env step spread over each rollout,
+      // a new gSDE matrix per episode, the last checkpoint as the policy (no periodic evaluation).
+      "schedule.training_episodes=" + std::to_string(5 * kEpochs), "schedule.training_episode_steps=500",
+      "schedule.learning_starts=1000",  "schedule.train_freq=500",
+      "schedule.gradient_steps=500",    "schedule.update_order=interleaved",
+      "exploration.sde_resample=episode", "evaluation.every_episodes=0",
+      "evaluation.policy=last",         "normalization.rewards=false",
+      "normalization.observation_clip=10", "exploration.action_noise_std=0",
       "exploration.log_std_init=-1",    "run.seed=" + std::to_string(seed),
-      "run.checkpoint_every_epochs=" + std::to_string(kEpochs)};
+      "run.checkpoint_every_epochs=" + std::to_string(5 * kEpochs)};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return config::load_train_config(std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml", overrides);
-}
-
-envs::EnvConfig env_config(const config::TrainConfig& c) {
-  envs::EnvConfig e;
-  e.name = c.env.name;
-  e.tank_mode = envs::parse_tank_mode(c.tank.mode);
-  e.tank.initial_energy_j = c.tank.initial_energy_j;
-  e.tank.threshold_j = c.tank.threshold_j;
-  return e;
 }
 
 struct SeedOutcome {
@@ -83,13 +80,14 @@ SeedOutcome train_and_evaluate(const config::TrainConfig& config, const std::str
                         std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "checkpoints");
-  const envs::EnvConfig env = env_config(config);
   TrainOptions options;
   options.run_dir = dir;
-  options.make_env = [env] { return envs::make_env(env); };
+  options.make_env = [&config](int max_episode_steps) {
+    return envs::make_env(envs::env_config_of(config, max_episode_steps));
+  };
   train(config, options);
 
-  auto eval_env = envs::make_env(env);
+  auto eval_env = envs::make_env(envs::env_config_of(config, 500));
   auto policy = load_run_policy(dir, eval_env->spec(), 0);
   std::vector<double> observation, action(eval_env->spec().action_size);
   SeedOutcome outcome{config.run.seed, 0.0, 0};

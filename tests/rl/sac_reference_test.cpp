@@ -75,10 +75,10 @@ TEST_P(SacReferenceTest, ShortcutsDoNotChangeTheMaths) {
   ASSERT_EQ(critic_difference(learner, reference, false), 0.0);
   auto noise_generator = at::make_generator<at::CPUGeneratorImpl>(7);
   for (int step = 0; step < 4; ++step) {
-    fill_batch(learner.batch(), 100 + step);
+    fill_batch(learner.batch_tensors(), 100 + step);
     const torch::Tensor noise = torch::randn(learner.noise_shape(), noise_generator);
     const UpdateStats ours = learner.update_with_noise(noise, 1e-3, 2e-3);
-    const UpdateStats theirs = reference.update_with_noise(learner.batch(), noise, 1e-3, 2e-3);
+    const UpdateStats theirs = reference.update_with_noise(learner.batch_tensors(), noise, 1e-3, 2e-3);
     EXPECT_NEAR(ours.critic_loss, theirs.critic_loss, 1e-4 * (1 + std::abs(theirs.critic_loss))) << step;
     EXPECT_NEAR(ours.actor_loss, theirs.actor_loss, 1e-4 * (1 + std::abs(theirs.actor_loss))) << step;
     EXPECT_NEAR(ours.alpha, theirs.alpha, 1e-6) << step;

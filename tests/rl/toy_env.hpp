@@ -1,8 +1,9 @@
 #pragma once
 // A tiny analytic environment for learner tests (no MuJoCo): a point on [-1, 1] that the action moves by
-// 0.2·a per step; reward 1 − |x'|; the episode terminates when |x'| < 0.05 and is cut after 20 steps.
+// 0.2·a per step; reward 1 − |x'|; the episode terminates when |x'| < 0.05 and is cut after max_episode_steps.
 // "Energy" |a|·0.01 J per step stands in for the tank accounting.
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -14,11 +15,11 @@ namespace etank::testing_support {
 
 class ToyEnv final : public envs::Env {
  public:
-  ToyEnv() {
+  explicit ToyEnv(int max_episode_steps = 20) {
     spec_.name = "toy";
     spec_.observation_size = 1;
     spec_.action_size = 1;
-    spec_.max_episode_steps = 20;
+    spec_.max_episode_steps = max_episode_steps;
     spec_.control_dt_s = 0.02;
   }
   const envs::EnvSpec& spec() const override { return spec_; }
@@ -56,8 +57,8 @@ class ToyEnv final : public envs::Env {
   double observation_[1] = {0.0};
 };
 
-// A small SAC schedule for ToyEnv: 200 steps per epoch, 100 of warm-up, 100 updates per epoch, two
-// evaluation episodes after each epoch.
+// A small SAC schedule for ToyEnv in SB3's terms: epochs (training episodes) of 200 steps, rollouts of 20 steps
+// each followed by 10 updates once more than 100 steps are collected, two evaluation episodes after every epoch.
 inline config::TrainConfig toy_train_config(int epochs) {
   config::TrainConfig c;
   c.env.name = "toy";
@@ -66,14 +67,21 @@ inline config::TrainConfig toy_train_config(int epochs) {
   c.sac.buffer_capacity = 5000;
   c.sac.actor_lr = 3e-3;
   c.sac.critic_lr = 3e-3;
-  c.schedule.epochs = epochs;
-  c.schedule.steps_per_epoch = 200;
-  c.schedule.steps_per_trajectory = 20;
-  c.schedule.steps_before_training = 100;
-  c.schedule.gradient_steps = 100;
+  c.schedule.training_episodes = epochs;
+  c.schedule.training_episode_steps = 200;
+  c.schedule.learning_starts = 100;
+  c.schedule.train_freq = 20;
+  c.schedule.gradient_steps = 10;
+  c.evaluation.every_episodes = 1;
+  c.evaluation.episodes = 2;
+  c.evaluation.episode_steps = 20;
   c.run.seed = 3;
-  c.run.eval_episodes = 2;
   return c;
+}
+
+// The factory a trainer is given: a ToyEnv cut at the requested episode length.
+inline std::unique_ptr<envs::Env> make_toy_env(int max_episode_steps) {
+  return std::make_unique<ToyEnv>(max_episode_steps);
 }
 
 }  // namespace etank::testing_support

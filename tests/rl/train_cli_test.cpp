@@ -15,10 +15,11 @@ namespace fs = std::filesystem;
 using testing_support::run_etank;
 
 const std::string kConfig = std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml";
-const std::string kTiny =
-    " --set schedule.epochs=2 --set schedule.steps_per_epoch=500 --set schedule.steps_before_training=250"
-    " --set schedule.gradient_steps=50 --set sac.batch_size=32 --set sac.buffer_capacity=5000"
-    " --set sac.hidden_layers=[16,16] --threads 1";
+const std::string kSchedule =
+    " --set schedule.training_episode_steps=500 --set schedule.learning_starts=250 --set schedule.train_freq=100"
+    " --set schedule.gradient_steps=10 --set evaluation.every_episodes=1 --set sac.batch_size=32"
+    " --set sac.buffer_capacity=5000 --set sac.hidden_layers=[16,16] --threads 1";
+const std::string kTiny = " --set schedule.training_episodes=2" + kSchedule;
 
 class TrainCliTest : public ::testing::Test {
  protected:
@@ -66,12 +67,51 @@ TEST_F(TrainCliTest, TrainedRunAndItsTorchScriptExportBothEvaluate) {
 TEST_F(TrainCliTest, ResumeContinuesFromTheLatestCheckpoint) {
   const fs::path copy = root_ / "resumed";
   fs::copy(run_dir(), copy, fs::copy_options::recursive);
-  const auto result = run_etank("train --resume " + copy.string() + " --set schedule.epochs=3 --threads 1");
+  const auto result = run_etank("train --resume " + copy.string() + " --set schedule.training_episodes=3 --threads 1");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const io::CsvTable progress = io::read_csv((copy / "progress.csv").string());
   ASSERT_EQ(progress.rows.size(), 3u);
   EXPECT_EQ(progress.rows[2][progress.column("epoch")], "3");
   EXPECT_EQ(progress.rows[2][progress.column("env_steps")], "1500");
+}
+
+// The saved config is the whole run: a resumed run trains in the same force field, so stopping and resuming
+// gives the same epochs as training straight through (episodes align with epochs here: the tank is off).
+TEST_F(TrainCliTest, AResumedRunKeepsItsForceFieldAndMatchesAnUninterruptedOne) {
+  // A constant learning rate: the linear schedule decays over the run's total, which extending a run changes.
+  const std::string force = " --force rod:0,3,0@50 --seed 5 --set sac.lr_schedule=constant";
+  const fs::path straight = root_ / "force_straight", resumed = root_ / "force_resumed";
+  ASSERT_EQ(run_etank("train --config " + kConfig + " --out " + straight.string() +
+                      " --set schedule.training_episodes=3" + kSchedule + force).exit_code, 0);
+  ASSERT_EQ(run_etank("train --config " + kConfig + " --out " + resumed.string() +
+                      " --set schedule.training_episodes=2" + kSchedule + force).exit_code, 0);
+  const auto result = run_etank("train --resume " + resumed.string() + " --set schedule.training_episodes=3");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream config(resumed / "config.yaml");
+  const std::string config_text((std::istreambuf_iterator<char>(config)), std::istreambuf_iterator<char>());
+  EXPECT_NE(config_text.find("rod:0,3,0@50"), std::string::npos) << config_text;
+  const io::CsvTable a = io::read_csv((straight / "progress.csv").string());
+  const io::CsvTable b = io::read_csv((resumed / "progress.csv").string());
+  ASSERT_EQ(a.rows.size(), 3u);
+  ASSERT_EQ(b.rows.size(), 3u);
+  for (const char* column : {"epoch_return", "epoch_energy_spent", "critic_loss", "eval_return"})
+    EXPECT_EQ(a.rows[2][a.column(column)], b.rows[2][b.column(column)]) << column;
+}
+
+TEST_F(TrainCliTest, AResumeThatWouldChangeTheRunIsRefused) {
+  for (const std::string& change : std::vector<std::string>{" --tank inference", " --force rod:0,1,0", " --seed 3",
+                                    " --config " + kConfig, " --set sac.tau=0.1"}) {
+    EXPECT_NE(expect_one_line_error("train --resume " + run_dir().string() + change).find("would change"),
+              std::string::npos) << change;
+  }
+}
+
+TEST_F(TrainCliTest, ResumingACompleteRunSaysSoAndChangesNothing) {
+  const auto before = fs::last_write_time(run_dir() / "progress.csv");
+  const auto result = run_etank("train --resume " + run_dir().string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("already complete (2 of 2 training episodes)"), std::string::npos) << result.output;
+  EXPECT_EQ(fs::last_write_time(run_dir() / "progress.csv"), before);
 }
 
 TEST_F(TrainCliTest, ConfigMistakesAreOneLineAndWriteNothing) {
@@ -101,7 +141,7 @@ TEST_F(TrainCliTest, ConfigMistakesAreOneLineAndWriteNothing) {
 
 TEST_F(TrainCliTest, BadResumesAreOneLine) {
   EXPECT_NE(expect_one_line_error("train --resume " + run_dir().string() + " --set sac.hidden_layers=[8]")
-                .find("sac.hidden_layers"),
+                .find("sac.hidden_layers=[8] would change the recorded run"),
             std::string::npos);
   const fs::path broken = root_ / "broken";
   fs::copy(run_dir(), broken, fs::copy_options::recursive);

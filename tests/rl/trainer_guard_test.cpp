@@ -32,8 +32,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 class PoisonedToyEnv final : public envs::Env {
  public:
   enum class Where { observation, reward };
-  PoisonedToyEnv(std::int64_t poisoned_step, Where where, double poison, bool every_step = false)
-      : poisoned_step_(poisoned_step), where_(where), poison_(poison), every_step_(every_step) {}
+  PoisonedToyEnv(int max_episode_steps, std::int64_t poisoned_step, Where where, double poison, bool every_step = false)
+      : inner_(max_episode_steps), poisoned_step_(poisoned_step), where_(where), poison_(poison), every_step_(every_step) {}
   const envs::EnvSpec& spec() const override { return inner_.spec(); }
   envs::ResetResult reset(std::optional<std::uint64_t> seed) override { return inner_.reset(seed); }
   envs::StepResult step(std::span<const double> action) override {
@@ -59,7 +59,8 @@ class PoisonedToyEnv final : public envs::Env {
 // Without evaluation episodes: the poisoned environment is made for training only.
 config::TrainConfig guard_config(int epochs) {
   config::TrainConfig c = testing_support::toy_train_config(epochs);
-  c.run.eval_episodes = 0;
+  c.evaluation.every_episodes = 0;
+  c.evaluation.policy = config::RunPolicy::last;
   return c;
 }
 
@@ -81,7 +82,7 @@ class TrainerGuardTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // The UserError message of a run that must stop ("" if it finished).
-  std::string stopped(const config::TrainConfig& config, std::function<std::unique_ptr<envs::Env>()> make_env,
+  std::string stopped(const config::TrainConfig& config, std::function<std::unique_ptr<envs::Env>(int)> make_env,
                       bool resume = false) {
     TrainOptions options;
     options.run_dir = root_;
@@ -101,8 +102,8 @@ class TrainerGuardTest : public ::testing::Test {
 
 TEST_F(TrainerGuardTest, NanRewardStopsAtItsStepAndTheLastCheckpointSurvives) {
   const auto config = guard_config(3);
-  const std::string message = stopped(config, [] {
-    return std::make_unique<PoisonedToyEnv>(450, PoisonedToyEnv::Where::reward, kNaN);
+  const std::string message = stopped(config, [](int steps) {
+    return std::make_unique<PoisonedToyEnv>(steps, 450, PoisonedToyEnv::Where::reward, kNaN);
   });
   EXPECT_NE(message.find("training stopped at epoch 3, env step 450: the environment's reward is nan"),
             std::string::npos) << message;
@@ -119,15 +120,15 @@ TEST_F(TrainerGuardTest, NanRewardStopsAtItsStepAndTheLastCheckpointSurvives) {
   EXPECT_EQ(io::read_csv((root_ / "progress.csv").string()).rows.size(), 2u);
   // Resuming with a healthy environment completes the run from there.
   const std::string manifest_before = read_bytes(latest() / "manifest.json");
-  EXPECT_EQ(stopped(config, [] { return std::make_unique<testing_support::ToyEnv>(); }, /*resume=*/true), "");
+  EXPECT_EQ(stopped(config, testing_support::make_toy_env, /*resume=*/true), "");
   EXPECT_EQ(io::read_csv((root_ / "progress.csv").string()).rows.size(), 3u);
   EXPECT_NE(read_bytes(latest() / "manifest.json"), manifest_before);
 }
 
 TEST_F(TrainerGuardTest, AnObservationFloat32CannotHoldIsRefused) {
   // 1e39 is a finite double but infinite once stored in the float32 replay buffer.
-  const std::string message = stopped(guard_config(1), [] {
-    return std::make_unique<PoisonedToyEnv>(37, PoisonedToyEnv::Where::observation, 1e39);
+  const std::string message = stopped(guard_config(1), [](int steps) {
+    return std::make_unique<PoisonedToyEnv>(steps, 37, PoisonedToyEnv::Where::observation, 1e39);
   });
   EXPECT_NE(message.find("epoch 1, env step 37: the observation component 0 is 1e+39"), std::string::npos) << message;
   EXPECT_NE(message.find("no checkpoint had been written yet"), std::string::npos) << message;
@@ -138,8 +139,8 @@ TEST_F(TrainerGuardTest, AnOverflowingCriticLossStopsAtTheFirstGradientStep) {
   // Rewards of 1e30 fit float32, their squared TD error does not: the critic loss is infinite.
   auto config = guard_config(2);
   config.normalization.rewards = false;
-  const std::string message = stopped(config, [] {
-    return std::make_unique<PoisonedToyEnv>(1, PoisonedToyEnv::Where::reward, 1e30, /*every_step=*/true);
+  const std::string message = stopped(config, [](int steps) {
+    return std::make_unique<PoisonedToyEnv>(steps, 1, PoisonedToyEnv::Where::reward, 1e30, /*every_step=*/true);
   });
   EXPECT_NE(message.find("training stopped at epoch 1, gradient step 1: the critic loss is inf"), std::string::npos)
       << message;
@@ -147,7 +148,7 @@ TEST_F(TrainerGuardTest, AnOverflowingCriticLossStopsAtTheFirstGradientStep) {
 }
 
 TEST_F(TrainerGuardTest, AHealthyRunPassesEveryGuard) {
-  EXPECT_EQ(stopped(guard_config(2), [] { return std::make_unique<testing_support::ToyEnv>(); }), "");
+  EXPECT_EQ(stopped(guard_config(2), testing_support::make_toy_env), "");
   EXPECT_TRUE(fs::exists(latest() / "manifest.json"));
 }
 
@@ -155,7 +156,7 @@ TEST_F(TrainerGuardTest, ACheckpointWhoseTrainerSectionLacksKeysIsAUserError) {
   const auto config = guard_config(1);
   SacAgent agent(config, 1, 1, 0);
   save_checkpoint(latest(), agent, {{"epoch", 1}}, nullptr);  // no counters, no random states
-  const std::string message = stopped(config, [] { return std::make_unique<testing_support::ToyEnv>(); }, true);
+  const std::string message = stopped(config, testing_support::make_toy_env, true);
   EXPECT_NE(message.find("the trainer section of agent.json is unusable"), std::string::npos) << message;
   EXPECT_NE(message.find("env_steps"), std::string::npos) << message;
 }

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "config/train_config.hpp"
 #include "io/csv.hpp"
@@ -29,7 +32,7 @@ class TrainerTest : public ::testing::Test {
     options.run_dir = root_ / name;
     fs::create_directories(options.run_dir / "checkpoints");
     options.resume = resume;
-    options.make_env = [] { return std::make_unique<testing_support::ToyEnv>(); };
+    options.make_env = testing_support::make_toy_env;
     return train(config, options);
   }
   io::CsvTable progress(const std::string& name) { return io::read_csv((root_ / name / "progress.csv").string()); }
@@ -44,7 +47,7 @@ TEST_F(TrainerTest, SameSeedSameProgressWallClockAside) {
   ASSERT_EQ(a.rows.size(), 3u);
   ASSERT_EQ(a.header, b.header);
   for (const char* column : {"epoch", "env_steps", "grad_steps", "epoch_return", "mean_episode_return", "episodes",
-                             "epoch_energy_spent", "alpha", "actor_loss", "critic_loss", "eval_mean_return"}) {
+                             "epoch_energy_spent", "alpha", "actor_loss", "critic_loss", "eval_return"}) {
     const std::size_t c = a.column(column);
     for (std::size_t r = 0; r < a.rows.size(); ++r) EXPECT_EQ(a.rows[r][c], b.rows[r][c]) << column << " row " << r;
   }
@@ -57,22 +60,74 @@ TEST_F(TrainerTest, SameSeedSameProgressWallClockAside) {
 TEST_F(TrainerTest, ScheduleAndOutputs) {
   const TrainSummary summary = run(testing_support::toy_train_config(2), "s");
   const io::CsvTable table = progress("s");
-  for (const char* column : {"epoch", "env_steps", "grad_steps", "wall_s", "epoch_return", "mean_episode_return",
-                             "episodes", "epoch_energy_spent", "mean_episode_energy", "depletions", "alpha",
-                             "actor_loss", "critic_loss", "steps_per_s"})
+  for (const char* column : {"epoch", "env_steps", "grad_steps", "wall_s", "steps_per_s", "epoch_return",
+                             "episodes", "mean_episode_return", "epoch_energy_spent", "mean_episode_energy",
+                             "max_episode_energy", "depletions", "alpha", "actor_loss", "critic_loss", "eval_return"})
     EXPECT_NO_THROW(table.column(column)) << column;
   EXPECT_EQ(table.rows[0][table.column("env_steps")], "200");
-  // Warm-up is env steps 1..99; from the 100th on, an update after every second env step (100 per 200):
-  // after steps 100, 102, ..., 200 in epoch 1 (51), then 100 more in epoch 2.
-  EXPECT_EQ(table.rows[0][table.column("grad_steps")], "51");
-  EXPECT_EQ(table.rows[1][table.column("grad_steps")], "151");
-  EXPECT_EQ(summary.grad_steps, 151);
+  // SB3's schedule: rollouts of 20 steps, 10 updates after each once more than 100 steps are collected: after
+  // the rollouts ending at 120, 140, ..., 200 in epoch 1 (5 × 10), then after all 10 rollouts of epoch 2.
+  EXPECT_EQ(table.rows[0][table.column("grad_steps")], "50");
+  EXPECT_EQ(table.rows[1][table.column("grad_steps")], "150");
+  EXPECT_EQ(summary.grad_steps, 150);
   EXPECT_GT(std::stod(table.rows[1][table.column("epoch_energy_spent")]), 0.0);
-  // gSDE draws one exploration matrix per episode, no more, no less.
-  EXPECT_EQ(summary.exploration_resets, summary.episodes_started);
-  EXPECT_GE(summary.episodes_started, 20);  // 400 steps of episodes of at most 20 steps
-  for (const char* file : {"checkpoints/latest/manifest.json", "checkpoints/best/manifest.json", "policy.pt"})
+  // gSDE draws one exploration matrix per rollout (SB3 resets its noise at every rollout start).
+  EXPECT_EQ(summary.exploration_resets, 400 / 20);
+  // Every epoch ends with an evaluation; the best one is kept beside the latest checkpoint.
+  for (const auto& row : table.rows) EXPECT_FALSE(std::isnan(std::stod(row[table.column("eval_return")])));
+  for (const char* file : {"checkpoints/latest/manifest.json", "checkpoints/best/manifest.json", "policy.pt",
+                           "metadata.json", "config.yaml"})
     EXPECT_TRUE(fs::exists(root_ / "s" / file)) << file;
+}
+
+TEST_F(TrainerTest, InterleavedUpdatesSpreadOverTheRollout) {
+  config::TrainConfig config = testing_support::toy_train_config(1);
+  config.schedule.update_order = config::UpdateOrder::interleaved;
+  config.schedule.train_freq = 20;
+  config.schedule.gradient_steps = 10;  // one update after every second env step, from env step 100 on
+  const TrainSummary summary = run(config, "i");
+  // After env steps 100, 102, ..., 200: floor((k+1)·10/20) − floor(k·10/20) is 1 for odd k in each rollout.
+  EXPECT_EQ(summary.grad_steps, 51);
+}
+
+TEST_F(TrainerTest, EpisodeResamplingDrawsOneExplorationMatrixPerEpisode) {
+  config::TrainConfig config = testing_support::toy_train_config(1);
+  config.exploration.sde_resample = config::SdeResample::episode;
+  const TrainSummary summary = run(config, "e");
+  EXPECT_EQ(summary.exploration_resets, summary.episodes_started);
+  EXPECT_GE(summary.episodes_started, 1);
+}
+
+TEST_F(TrainerTest, TheBestCheckpointIsTheBestEvaluation) {
+  config::TrainConfig config = testing_support::toy_train_config(4);
+  run(config, "b");
+  const io::CsvTable table = progress("b");
+  double best = -1e300;
+  int best_epoch = 0;
+  for (const auto& row : table.rows) {
+    const double score = std::stod(row[table.column("eval_return")]);
+    if (score > best) {
+      best = score;
+      best_epoch = std::stoi(row[table.column("epoch")]);
+    }
+  }
+  const auto agent = nlohmann::json::parse(std::ifstream(root_ / "b" / "checkpoints" / "best" / "agent.json"));
+  EXPECT_EQ(agent["trainer"]["epoch"].get<int>(), best_epoch);
+  EXPECT_DOUBLE_EQ(agent["trainer"]["best_score"].get<double>(), best);
+}
+
+TEST_F(TrainerTest, AnEnvironmentIgnoringTheEpisodeLengthIsAUserError) {
+  TrainOptions options;
+  options.run_dir = root_ / "ignored";
+  fs::create_directories(options.run_dir / "checkpoints");
+  options.make_env = [](int) { return std::make_unique<testing_support::ToyEnv>(20); };  // always 20 steps
+  try {
+    train(testing_support::toy_train_config(1), options);
+    FAIL() << "an environment cutting episodes at 20 steps trained on a 200-step schedule";
+  } catch (const UserError& error) {
+    EXPECT_NE(std::string(error.what()).find("schedule.training_episode_steps = 200"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST_F(TrainerTest, ResumeContinuesTheEpochCount) {
@@ -80,12 +135,24 @@ TEST_F(TrainerTest, ResumeContinuesTheEpochCount) {
   const TrainSummary resumed = run(testing_support::toy_train_config(4), "r", /*resume=*/true);
   EXPECT_EQ(resumed.epochs_done, 4);
   EXPECT_EQ(resumed.env_steps, 800);
-  EXPECT_EQ(resumed.grad_steps, 351);
-  EXPECT_EQ(resumed.episodes_started, resumed.exploration_resets);
+  EXPECT_EQ(resumed.grad_steps, 350);
   const io::CsvTable table = progress("r");
   ASSERT_EQ(table.rows.size(), 4u);
   for (std::size_t r = 0; r < 4; ++r) EXPECT_EQ(table.rows[r][table.column("epoch")], std::to_string(r + 1));
   EXPECT_EQ(table.rows[3][table.column("env_steps")], "800");
+  const auto metadata = nlohmann::json::parse(std::ifstream(root_ / "r" / "metadata.json"));
+  ASSERT_EQ(metadata["sessions"].size(), 2u);
+  EXPECT_EQ(metadata["sessions"][1]["starting_epoch"], 2);
+  EXPECT_FALSE(metadata["sessions"][1]["platform"]["blas"]["library"].get<std::string>().empty());
+}
+
+TEST_F(TrainerTest, ResumingACompleteRunChangesNothing) {
+  run(testing_support::toy_train_config(2), "done");
+  const auto before = fs::last_write_time(root_ / "done" / "progress.csv");
+  const TrainSummary again = run(testing_support::toy_train_config(2), "done", /*resume=*/true);
+  EXPECT_TRUE(again.already_complete);
+  EXPECT_EQ(again.epochs_done, 2);
+  EXPECT_EQ(fs::last_write_time(root_ / "done" / "progress.csv"), before);
 }
 
 TEST_F(TrainerTest, ResumeBeforeTheFirstCheckpointStartsOver) {

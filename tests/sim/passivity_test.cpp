@@ -45,7 +45,7 @@ EpisodeEnergy run_episode(envs::Env& env, rl::Policy& policy, std::uint64_t seed
   return result;
 }
 
-envs::EnvConfig config_for(const char* model, envs::TankMode mode, double e0) {
+envs::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
   envs::EnvConfig config = testing_support::pendulum_config(mode, e0);
   config.model_file = model;
   config.force_field = wrappers::parse_force_field("rod:0,2,-1.5@50");
@@ -56,7 +56,7 @@ envs::EnvConfig config_for(const char* model, envs::TankMode mode, double e0) {
 class PassivityWithTank : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PassivityWithTank, RandomAndPumpingPoliciesKeepTheResidualBelowTolerance) {
-  auto env = envs::make_env(config_for(GetParam(), envs::TankMode::inference, 2.0));
+  auto env = envs::make_env(config_for(GetParam(), tank::TankMode::inference, 2.0));
   auto random = experiments::make_policy("random", env->spec(), 9);
   testing_support::EnergyPumpingPolicy pumping;
   for (rl::Policy* policy : {random.get(), static_cast<rl::Policy*>(&pumping)}) {
@@ -75,9 +75,9 @@ INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank,
 TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   // Lossless model, no gate: nothing limits the energy the pumping policy injects.
   testing_support::EnergyPumpingPolicy pumping;
-  auto off = envs::make_env(config_for("pendulum_lossless.xml", envs::TankMode::off, 2.0));
+  auto off = envs::make_env(config_for("pendulum_lossless.xml", tank::TankMode::off, 2.0));
   const EpisodeEnergy free = run_episode(*off, pumping, 0);
-  auto on = envs::make_env(config_for("pendulum_lossless.xml", envs::TankMode::inference, 2.0));
+  auto on = envs::make_env(config_for("pendulum_lossless.xml", tank::TankMode::inference, 2.0));
   const EpisodeEnergy gated = run_episode(*on, pumping, 0);
 
   const double bound_j = gated.initial_mech_energy_j + 2.0 + std::abs(gated.port_work_j);

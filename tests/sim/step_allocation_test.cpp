@@ -14,7 +14,7 @@ namespace {
 
 TEST(StepAllocation, ResetAndStepAllocateNothing) {
   envs::EnvConfig config;
-  config.tank_mode = envs::TankMode::extended_state;
+  config.tank_mode = tank::TankMode::extended_state;
   config.tank.initial_energy_j = 0.5;  // depletes on the way: both gate paths are exercised
   config.force_field = wrappers::parse_force_field("rod:0,1,-1@10");
   auto env = envs::make_env(config);

@@ -9,7 +9,7 @@
 
 namespace etank::testing_support {
 
-inline envs::EnvConfig pendulum_config(envs::TankMode mode, double initial_energy_j) {
+inline envs::EnvConfig pendulum_config(tank::TankMode mode, double initial_energy_j) {
   envs::EnvConfig config;
   config.name = "pendulum";
   config.tank_mode = mode;
