@@ -2,7 +2,7 @@
 // of the same model in the same run. Every loop does 10 Euler substeps per agent step and resets every 500.
 //   BM_DoorRawMujoco        ctrl = 0; mj_step ×10 (physics alone; the unactuated arm falls onto the table)
 //   BM_DoorRawTransducer    mj_step1, joint-velocity transducer, mj_step2 ×10: the same physics the env runs
-//   BM_DoorEnv/mode         envs::make_env("door")->step(a): transducer, gate, tank update per substep, port
+//   BM_DoorEnv/mode         stack::make_env("door")->step(a): transducer, gate, tank update per substep, port
 //                           work, observation, reward, metrics, E_{k+1} and the residual per agent step
 //   BM_DoorExpertEpisode    the same with the scripted expert choosing the actions (Jacobian + DLS per step)
 #include <benchmark/benchmark.h>
@@ -13,7 +13,7 @@
 
 #include "envs/door.hpp"
 #include "envs/door_expert.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "sim/joint_velocity_transducer.hpp"
 #include "sim/model.hpp"
 
@@ -88,12 +88,12 @@ void BM_DoorRawTransducer(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorRawTransducer)->Unit(benchmark::kMillisecond);
 
-std::unique_ptr<envs::Env> make_door(tank::TankMode mode) {
-  envs::EnvConfig config;
+std::unique_ptr<core::Env> make_door(tank::TankMode mode) {
+  stack::EnvConfig config;
   config.name = "door";
   config.tank_mode = mode;
   config.tank.initial_energy_j = 1e9;  // never depletes: the gate stays open, every substep is accounted
-  return envs::make_env(config);
+  return stack::make_env(config);
 }
 
 void BM_DoorEnv(benchmark::State& state) {

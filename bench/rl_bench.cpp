@@ -16,7 +16,7 @@
 #include "rl/sac_reference.hpp"
 #include "runtime/blas.hpp"
 #ifdef ETANK_BENCH_WITH_SIM
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #endif
 
 namespace {
@@ -78,7 +78,7 @@ BENCHMARK(ActorLatency)->Unit(benchmark::kMicrosecond);
 void run_steps(benchmark::State& state, bool with_update) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
   const config::TrainConfig config = pendulum_config();
-  auto env = envs::make_env(envs::EnvConfig{});
+  auto env = stack::make_env(stack::EnvConfig{});
   rl::SacAgent agent(config, 3, 1, 0);
   rl::ReplayBuffer buffer(100000, 3, 1);
   std::mt19937_64 rng(2);

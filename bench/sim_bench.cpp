@@ -1,7 +1,7 @@
 // Pendulum agent steps per second with the tank and passivity monitor in the loop, against a raw mj_step loop
 // of the same model in the same run. Both loops do 2 RK4 substeps per agent step and reset every 500 steps.
 //   BM_RawMujoco         ctrl = a; mj_step ×2
-//   BM_PendulumEnv/mode  envs::make_env(...)->step(a): transducer, gate, tank update per substep, port work,
+//   BM_PendulumEnv/mode  stack::make_env(...)->step(a): transducer, gate, tank update per substep, port work,
 //                        observation, reward, metrics, E_{k+1} and the residual per agent step
 //   BM_Overhead          both loops interleaved episode by episode (robust to a busy machine); reports
 //                        overhead_pct = (t_env / t_raw − 1) · 100
@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "sim/model.hpp"
 
 namespace {
@@ -45,14 +45,14 @@ struct RawPendulum {
   }
 };
 
-std::unique_ptr<envs::Env> make_pendulum(tank::TankMode mode) {
-  envs::EnvConfig config;
+std::unique_ptr<core::Env> make_pendulum(tank::TankMode mode) {
+  stack::EnvConfig config;
   config.tank_mode = mode;
   config.tank.initial_energy_j = 1e9;  // never depletes: the gate stays open, every substep is accounted
-  return envs::make_env(config);
+  return stack::make_env(config);
 }
 
-void run_env_episode(envs::Env& env, const std::vector<double>& actions, std::uint64_t seed) {
+void run_env_episode(core::Env& env, const std::vector<double>& actions, std::uint64_t seed) {
   env.reset(seed);
   double reward_sum = 0.0;
   for (double a : actions) {

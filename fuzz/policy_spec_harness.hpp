@@ -9,14 +9,14 @@
 #include <string_view>
 #include <vector>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "fuzz/fuzz_contract.hpp"
 
 namespace etank::fuzzing {
 
 struct PendulumForPolicies {
-  std::unique_ptr<envs::Env> env = envs::make_env(envs::EnvConfig{});
+  std::unique_ptr<core::Env> env = stack::make_env(stack::EnvConfig{});
   std::vector<double> observation;
   PendulumForPolicies() {
     const auto reset = env->reset(0);
@@ -37,7 +37,7 @@ inline void check_policy_spec_input(std::string_view spec) {
   static PendulumForPolicies pendulum;
   if (spec.find('\0') != std::string_view::npos || names_a_special_file(spec)) return;
   expect_success_or_user_error([&] {
-    const envs::EnvSpec& env = pendulum.env->spec();
+    const core::EnvSpec& env = pendulum.env->spec();
     auto policy = experiments::make_policy(spec, env, /*seed=*/7);
     if (policy->action_size() != env.action_size) finding("policy of the wrong action size");
     std::vector<double> action(env.action_size);

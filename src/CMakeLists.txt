@@ -1,20 +1,22 @@
-# Libraries, from the dependency-free heart outwards:
-#   etank_tank  — pure C++ energy tank (no MuJoCo, no torch): usable alone in a robot controller
-#   etank_io    — config, CSV/JSON output, atomic files
-#   etank_sim   — MuJoCo ownership, transducers, environments, wrappers, scripted policies
-#   etank_rl    — libtorch learner (SAC, gSDE, buffers, checkpoints, TorchScript policies)
-#   etank_experiments — the paper's studies
+# One library per folder, each linking only the layers below it (ARCHITECTURE.md draws the order; the
+# layering test in tests/ checks every #include against it):
+#   etank_core (interfaces) · etank_tank (the energy tank, dependency-free) · etank_io · etank_config · etank_runtime
+#   etank_sim → etank_envs, etank_wrappers → etank_stack;  etank_policies;  etank_rl_data → etank_rl
+#   etank_experiments → the `etank` CLI
+add_subdirectory(core)
 add_subdirectory(tank)
 add_subdirectory(io)
 add_subdirectory(config)
 add_subdirectory(runtime)
-if(ETANK_WITH_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+if(ETANK_WITH_SIM)
   add_subdirectory(sim)
+  add_subdirectory(envs)
+  add_subdirectory(wrappers)
+  add_subdirectory(stack)
 endif()
-if(ETANK_WITH_RL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rl/CMakeLists.txt)
+add_subdirectory(policies)
+if(ETANK_WITH_RL)
   add_subdirectory(rl)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/CMakeLists.txt)
-  add_subdirectory(experiments)
-endif()
+add_subdirectory(experiments)
 add_subdirectory(cli)

@@ -15,7 +15,7 @@ namespace etank::cli {
 void add_env_options(CLI::App& command, EnvOptions& options) {
   command
       .add_option("--env", options.env,
-                  fmt::format("Environment: {}", fmt::join(envs::known_env_names(), ", ")))
+                  fmt::format("Environment: {}", fmt::join(stack::known_env_names(), ", ")))
       ->capture_default_str();
   command
       .add_option("--tank", options.tank_mode,
@@ -39,8 +39,8 @@ void add_env_options(CLI::App& command, EnvOptions& options) {
       ->capture_default_str();
 }
 
-envs::EnvConfig to_env_config(const EnvOptions& options) {
-  envs::EnvConfig config;
+stack::EnvConfig to_env_config(const EnvOptions& options) {
+  stack::EnvConfig config;
   config.name = options.env;
   try {
     config.tank_mode = tank::parse_tank_mode(options.tank_mode);

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 
 namespace etank::cli {
 
@@ -29,7 +29,7 @@ struct EnvOptions {
 void add_env_options(CLI::App& command, EnvOptions& options);
 
 // Throws UserError naming the flag and its value.
-envs::EnvConfig to_env_config(const EnvOptions& options);
+stack::EnvConfig to_env_config(const EnvOptions& options);
 
 nlohmann::json to_json(const EnvOptions& options);
 

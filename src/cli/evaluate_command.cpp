@@ -12,7 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
@@ -66,9 +66,9 @@ std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter() 
 void run_evaluate(const EvaluateOptions& o) {
   if (o.episodes < 1) throw UserError(fmt::format("--episodes {} must be at least 1", o.episodes));
   // Everything that can be refused is checked before the output directory is touched.
-  const envs::EnvConfig config = to_env_config(o.env);
-  std::unique_ptr<envs::Env> env = envs::make_env(config);
-  std::unique_ptr<rl::Policy> policy = experiments::make_policy(o.policy, env->spec(), o.seed);
+  const stack::EnvConfig config = to_env_config(o.env);
+  std::unique_ptr<core::Env> env = stack::make_env(config);
+  std::unique_ptr<core::Policy> policy = experiments::make_policy(o.policy, env->spec(), o.seed);
   io::StagedOutputDir out(o.out, o.overwrite);
 
   std::optional<std::ofstream> steps_file;

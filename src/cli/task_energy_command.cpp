@@ -8,7 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
@@ -42,7 +42,7 @@ void run_task_energy(TaskEnergyOptions o) {
   if (o.episodes < 1) throw UserError(fmt::format("--episodes {} must be at least 1", o.episodes));
   if (!(o.margin >= 0.0)) throw UserError(fmt::format("--margin {} must be >= 0", o.margin));
   o.env.tank_init_j = kUnreachableBudgetJ;
-  auto env = envs::make_env(to_env_config(o.env));
+  auto env = stack::make_env(to_env_config(o.env));
   auto policy = experiments::make_policy(o.policy, env->spec(), o.seed);
   io::StagedOutputDir out(o.out, o.overwrite);
 

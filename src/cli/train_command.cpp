@@ -15,7 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
 #include "config/train_config.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
 #include "runtime/blas.hpp"
@@ -86,7 +86,7 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   if (given(command, "--force-periodic")) c.env.periodic_force = o.env.periodic_force;
   if (given(command, "--passivity-tol")) c.env.passivity_tolerance_j = o.env.passivity_tolerance_j;
   // The tank flags are checked by the same conversion `etank evaluate` uses, then taken over.
-  const envs::EnvConfig flags = to_env_config(o.env);
+  const stack::EnvConfig flags = to_env_config(o.env);
   if (given(command, "--tank")) c.tank.mode = flags.tank_mode;
   if (given(command, "--tank-init")) c.tank.initial_energy_j = o.env.tank_init_j;
   if (given(command, "--tank-threshold")) c.tank.threshold_j = o.env.tank_threshold_j;
@@ -104,7 +104,7 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
   const bool resume = !o.resume.empty();
   const config::TrainConfig config = resume ? resumed_config(o, command) : new_run_config(o, command);
   // Refuse a bad environment before anything is written.
-  envs::make_env(envs::env_config_of(config, config.schedule.training_episode_steps));
+  stack::make_env(stack::env_config_of(config, config.schedule.training_episode_steps));
 
   const fs::path run_dir = resume ? fs::path(o.resume) : fs::path(o.out);
   if (!resume) {
@@ -119,7 +119,7 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
   options.run_dir = run_dir;
   options.resume = resume;
   options.make_env = [config](int max_episode_steps) {
-    return envs::make_env(envs::env_config_of(config, max_episode_steps));
+    return stack::make_env(stack::env_config_of(config, max_episode_steps));
   };
   options.log = &std::cout;
   options.progress_bar = ::isatty(::fileno(stdout)) != 0;

@@ -25,12 +25,12 @@
 #include <filesystem>
 #include <span>
 
-#include "rl/policy.hpp"
+#include "core/policy.hpp"
 #include "sim/model.hpp"
 
 namespace etank::envs {
 
-class DoorExpert final : public rl::Policy {
+class DoorExpert final : public core::Policy {
  public:
   enum class Phase { approach, press, pull, hold };
 

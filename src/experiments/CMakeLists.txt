@@ -12,7 +12,7 @@ target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt n
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)
   target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)  # Fig. 5 (issue 6)
-  target_link_libraries(etank_experiments PUBLIC etank_sim)
+  target_link_libraries(etank_experiments PUBLIC etank_stack etank_policies)
 endif()
 # Trained SAC runs and TorchScript modules as policies (issue 4).
 if(TARGET etank_rl)

@@ -17,7 +17,7 @@
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
 #include "tank/task_energy.hpp"
-#include "wrappers/time_limit.hpp"
+#include "stack/registry.hpp"
 
 namespace etank::experiments {
 
@@ -47,18 +47,16 @@ void validate(const DoorStudyOptions& options) {
 }
 
 // The Door with the tank gate on or off, optionally the force field, and the 500-step time limit.
-std::unique_ptr<envs::Env> make_door_stack(bool gate, double initial_energy_j, bool field,
+// The Door with the tank gating (inference) or only measuring (off), and the periodic field δ or not.
+std::unique_ptr<core::Env> make_door_stack(bool gate, double initial_energy_j, bool field,
                                            const DoorStudyOptions& options) {
-  sim::PhysicsOptions physics;
-  physics.tank.initial_energy_j = initial_energy_j;
-  physics.gate_enabled = gate;
-  physics.passivity_tolerance_j = options.passivity_tolerance_j;
-  std::unique_ptr<sim::MujocoEnv> door = envs::make_door(sim::find_asset(envs::kDoorAsset), physics);
-  sim::MujocoEnv& bottom = *door;
-  const int max_steps = door->spec().max_episode_steps;
-  std::unique_ptr<envs::Env> env = std::move(door);
-  if (field) env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), bottom, options.force);
-  return std::make_unique<wrappers::TimeLimit>(std::move(env), max_steps);
+  stack::EnvConfig config;
+  config.name = "door";
+  config.tank.initial_energy_j = initial_energy_j;
+  config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
+  config.passivity_tolerance_j = options.passivity_tolerance_j;
+  if (field) config.periodic_force = options.force;
+  return stack::make_env(config);
 }
 
 // Keeps ê_k of every step (the figure), the largest hinge angle (success) and the residual violations.
@@ -67,7 +65,7 @@ class DoorStepSink final : public StepSink {
   DoorStepSink(int episodes, std::size_t hinge_metric, double tolerance_j)
       : energy_curves_(episodes), max_hinge_rad_(episodes, 0.0), hinge_metric_(hinge_metric), tolerance_j_(tolerance_j) {}
   void on_step(const StepRecord& record) override {
-    const envs::StepInfo& info = *record.info;
+    const core::StepInfo& info = *record.info;
     energy_curves_[record.episode].push_back(info.energy_spent_j);
     max_hinge_rad_[record.episode] = std::max(max_hinge_rad_[record.episode], info.metrics[hinge_metric_]);
     if (info.passivity_residual_j > tolerance_j_) ++violations_;
@@ -81,7 +79,7 @@ class DoorStepSink final : public StepSink {
   double tolerance_j_;
 };
 
-std::size_t hinge_metric_index(const envs::EnvSpec& spec) {
+std::size_t hinge_metric_index(const core::EnvSpec& spec) {
   const auto it = std::find(spec.metric_names.begin(), spec.metric_names.end(), "hinge_angle_rad");
   if (it == spec.metric_names.end()) throw std::logic_error("door environment without hinge_angle_rad metric");
   return static_cast<std::size_t>(it - spec.metric_names.begin());
@@ -97,8 +95,8 @@ ConditionRun run_condition(const Condition& condition, double initial_energy_j, 
                            const DoorStudyOptions& options) {
   // Without the gate the level is irrelevant (ê is measured either way); any e0 above ε will do.
   const double e0 = condition.tank ? initial_energy_j : std::max(1.0, initial_energy_j);
-  std::unique_ptr<envs::Env> env = make_door_stack(condition.tank, e0, condition.field, options);
-  std::unique_ptr<rl::Policy> policy = make_policy(options.policy, env->spec(), seed);
+  std::unique_ptr<core::Env> env = make_door_stack(condition.tank, e0, condition.field, options);
+  std::unique_ptr<core::Policy> policy = make_policy(options.policy, env->spec(), seed);
   DoorStepSink sink(options.episodes, hinge_metric_index(env->spec()), options.passivity_tolerance_j);
   RolloutOptions rollout_options;
   rollout_options.episodes = options.episodes;
@@ -147,7 +145,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
   io::StagedOutputDir out(options.out_dir, options.overwrite);  // refuse a used DIR before any work
   {
     // Fail fast on an unknown policy or force body, before minutes of rollouts.
-    const std::unique_ptr<envs::Env> probe = make_door_stack(true, 1.0, true, options);
+    const std::unique_ptr<core::Env> probe = make_door_stack(true, 1.0, true, options);
     make_policy(options.policy, probe->spec(), options.seed);
   }
 

@@ -10,7 +10,7 @@
 #include "envs/door.hpp"
 #include "envs/door_expert.hpp"
 #include "io/error.hpp"
-#include "rl/scripted_policies.hpp"
+#include "policies/scripted_policies.hpp"
 #ifdef ETANK_HAVE_RL
 #include <filesystem>
 
@@ -47,7 +47,7 @@ void require_normalised(std::string_view policy, double value) {
   }
 }
 
-std::unique_ptr<rl::Policy> make_constant(std::string_view spec, std::string_view args, const envs::EnvSpec& env) {
+std::unique_ptr<core::Policy> make_constant(std::string_view spec, std::string_view args, const core::EnvSpec& env) {
   std::vector<double> values = parse_numbers(spec, args);
   for (double value : values) require_normalised(spec, value);
   if (values.size() == 1) values.assign(env.action_size, values[0]);
@@ -56,10 +56,10 @@ std::unique_ptr<rl::Policy> make_constant(std::string_view spec, std::string_vie
                                 "dimensions (give one value, or one per dimension)",
                                 spec, values.size(), env.name, env.action_size));
   }
-  return std::make_unique<rl::ConstantPolicy>(std::move(values));
+  return std::make_unique<policies::ConstantPolicy>(std::move(values));
 }
 
-std::unique_ptr<rl::Policy> make_sine(std::string_view spec, std::string_view args, const envs::EnvSpec& env) {
+std::unique_ptr<core::Policy> make_sine(std::string_view spec, std::string_view args, const core::EnvSpec& env) {
   const std::vector<double> values = parse_numbers(spec, args);
   if (values.size() != 2) {
     throw UserError(fmt::format("policy '{}': expected sine:AMPLITUDE,FREQ_HZ (2 values), got {}", spec,
@@ -67,11 +67,11 @@ std::unique_ptr<rl::Policy> make_sine(std::string_view spec, std::string_view ar
   }
   require_normalised(spec, values[0]);
   if (values[1] < 0.0) throw UserError(fmt::format("policy '{}': frequency {} Hz is negative", spec, values[1]));
-  return std::make_unique<rl::SinePolicy>(env.action_size, values[0], values[1], env.control_dt_s);
+  return std::make_unique<policies::SinePolicy>(env.action_size, values[0], values[1], env.control_dt_s);
 }
 
 // The Door's scripted expert (envs/door_expert.hpp); it reads the arm's kinematics from the Door model.
-std::unique_ptr<rl::Policy> make_door_expert(const envs::EnvSpec& env) {
+std::unique_ptr<core::Policy> make_door_expert(const core::EnvSpec& env) {
   if (env.name != "door") {
     throw UserError(fmt::format("policy 'scripted:door' drives the door environment, not '{}'", env.name));
   }
@@ -80,14 +80,14 @@ std::unique_ptr<rl::Policy> make_door_expert(const envs::EnvSpec& env) {
 
 }  // namespace
 
-std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSpec& env, std::uint64_t seed) {
+std::unique_ptr<core::Policy> make_policy(std::string_view spec, const core::EnvSpec& env, std::uint64_t seed) {
   const std::size_t colon = spec.find(':');
   const std::string_view kind = spec.substr(0, colon);
   const std::string_view args = colon == std::string_view::npos ? std::string_view() : spec.substr(colon + 1);
   const bool has_args = colon != std::string_view::npos;
 
-  if (kind == "zero" && !has_args) return std::make_unique<rl::ZeroPolicy>(env.action_size);
-  if (kind == "random" && !has_args) return std::make_unique<rl::RandomPolicy>(env.action_size, seed);
+  if (kind == "zero" && !has_args) return std::make_unique<policies::ZeroPolicy>(env.action_size);
+  if (kind == "random" && !has_args) return std::make_unique<policies::RandomPolicy>(env.action_size, seed);
   if (kind == "constant" && has_args) return make_constant(spec, args, env);
   if (kind == "sine" && has_args) return make_sine(spec, args, env);
 #ifdef ETANK_HAVE_RL

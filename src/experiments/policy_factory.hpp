@@ -10,12 +10,12 @@
 #include <string>
 #include <string_view>
 
-#include "envs/env.hpp"
-#include "rl/policy.hpp"
+#include "core/env.hpp"
+#include "core/policy.hpp"
 
 namespace etank::experiments {
 
 // Throws UserError for an unknown name (listing the known forms) or bad parameters (naming them).
-std::unique_ptr<rl::Policy> make_policy(std::string_view spec, const envs::EnvSpec& env, std::uint64_t seed);
+std::unique_ptr<core::Policy> make_policy(std::string_view spec, const core::EnvSpec& env, std::uint64_t seed);
 
 }  // namespace etank::experiments

@@ -45,7 +45,7 @@ void check_env_outputs(std::span<const double> observation, double reward, const
 // Accumulates one episode's record from the steps as they come.
 class EpisodeBooks {
  public:
-  EpisodeBooks(int episode, std::uint64_t seed, std::size_t metric_count, const envs::StepInfo& reset_info) {
+  EpisodeBooks(int episode, std::uint64_t seed, std::size_t metric_count, const core::StepInfo& reset_info) {
     record_.episode = episode;
     record_.seed = seed;
     record_.tank_final_j = reset_info.tank_level_j;
@@ -54,8 +54,8 @@ class EpisodeBooks {
     metric_sums_.assign(metric_count, 0.0);
   }
 
-  void add(const envs::StepResult& step) {
-    const envs::StepInfo& info = step.info;
+  void add(const core::StepResult& step) {
+    const core::StepInfo& info = step.info;
     record_.return_sum += step.reward;
     record_.energy_spent_j = info.energy_spent_j;
     record_.tank_final_j = info.tank_level_j;
@@ -98,8 +98,8 @@ std::uint64_t episode_seed(std::uint64_t base_seed, int episode) {
 
 std::uint64_t policy_seed(std::uint64_t episode_seed) { return io::splitmix64(episode_seed ^ 0x5DEECE66Dull); }
 
-RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptions& options) {
-  const envs::EnvSpec& spec = env.spec();
+RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOptions& options) {
+  const core::EnvSpec& spec = env.spec();
   if (policy.action_size() != spec.action_size) {
     throw UserError(fmt::format("policy '{}' has {} action dimensions, environment '{}' expects {}",
                                 options.policy_name, policy.action_size(), spec.name, spec.action_size));
@@ -111,7 +111,7 @@ RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptio
   for (int episode = 0; episode < options.episodes; ++episode) {
     const std::uint64_t seed = episode_seed(options.seed, episode);
     policy.reset(policy_seed(seed));
-    const envs::ResetResult reset = env.reset(seed);
+    const core::ResetResult reset = env.reset(seed);
     EpisodeBooks books(episode, seed, spec.metric_names.size(), reset.info);
     std::span<const double> observation = reset.observation;
     check_env_outputs(observation, 0.0, spec.name, episode, -1);
@@ -119,7 +119,7 @@ RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptio
     while (!done) {
       policy.act(observation, action);
       check_action(action, options, episode, books.steps());
-      const envs::StepResult step = env.step(action);
+      const core::StepResult step = env.step(action);
       check_env_outputs(step.observation, step.reward, spec.name, episode, books.steps());
       if (options.step_sink != nullptr) {
         const StepRecord record{episode, books.steps(), (books.steps() + 1) * spec.control_dt_s, step.reward,

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "envs/env.hpp"
-#include "rl/policy.hpp"
+#include "core/env.hpp"
+#include "core/policy.hpp"
 
 namespace etank::experiments {
 
@@ -42,7 +42,7 @@ struct StepRecord {
   int step = 0;
   double t_s = 0.0;
   double reward = 0.0;
-  const envs::StepInfo* info = nullptr;
+  const core::StepInfo* info = nullptr;
 };
 
 class StepSink {
@@ -68,7 +68,7 @@ struct RolloutResult {
 // Throws UserError when the policy's action size does not match the environment, or when the policy
 // produces a non-finite action, or the environment a non-finite observation or reward (naming the episode,
 // step and component).
-RolloutResult run_rollout(envs::Env& env, rl::Policy& policy, const RolloutOptions& options);
+RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOptions& options);
 
 struct RolloutSummary {
   int episodes = 0;

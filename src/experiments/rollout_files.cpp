@@ -16,7 +16,7 @@ std::vector<std::string> episode_columns(const RolloutResult& result) {
   return columns;
 }
 
-std::vector<std::string> step_columns(const envs::EnvSpec& spec) {
+std::vector<std::string> step_columns(const core::EnvSpec& spec) {
   std::vector<std::string> columns = {
       "episode", "step",         "t",           "reward",    "delta_e",
       "tank",    "energy_spent", "mech_energy", "port_work", "passivity_residual"};
@@ -44,10 +44,10 @@ void write_episodes_csv(std::ostream& out, const RolloutResult& result) {
   }
 }
 
-StepsCsvSink::StepsCsvSink(std::ostream& out, const envs::EnvSpec& spec) : csv_(out, step_columns(spec)) {}
+StepsCsvSink::StepsCsvSink(std::ostream& out, const core::EnvSpec& spec) : csv_(out, step_columns(spec)) {}
 
 void StepsCsvSink::on_step(const StepRecord& record) {
-  const envs::StepInfo& info = *record.info;
+  const core::StepInfo& info = *record.info;
   csv_ << record.episode << record.step << record.t_s << record.reward << info.delta_e_j << info.tank_level_j
        << info.energy_spent_j << info.mech_energy_j << info.port_work_j << info.passivity_residual_j;
   for (std::span<const double> values : {info.q, info.qdot, info.tau}) {

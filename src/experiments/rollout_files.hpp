@@ -11,7 +11,7 @@
 #include <ostream>
 #include <vector>
 
-#include "envs/env.hpp"
+#include "core/env.hpp"
 #include "experiments/rollout.hpp"
 #include "io/csv.hpp"
 
@@ -21,7 +21,7 @@ void write_episodes_csv(std::ostream& out, const RolloutResult& result);
 
 class StepsCsvSink final : public StepSink {
  public:
-  StepsCsvSink(std::ostream& out, const envs::EnvSpec& spec);
+  StepsCsvSink(std::ostream& out, const core::EnvSpec& spec);
   void on_step(const StepRecord& record) override;
 
  private:

@@ -17,7 +17,7 @@ add_library(etank_rl
   run_files.cpp
   divergence_guard.cpp)
 target_include_directories(etank_rl PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
+target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_core etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
 
 # <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,
 # more than the file's own code). Precompiled once here and reused by the torch-heavy test and bench

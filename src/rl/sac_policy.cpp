@@ -14,7 +14,7 @@ namespace etank::rl {
 namespace fs = std::filesystem;
 namespace {
 
-class SacPolicy final : public Policy {
+class SacPolicy final : public core::Policy {
  public:
   SacPolicy(std::unique_ptr<SacAgent> agent, std::uint64_t seed, bool deterministic)
       : agent_(std::move(agent)), rng_(seed), deterministic_(deterministic) {}
@@ -40,7 +40,7 @@ bool is_run_or_checkpoint(const fs::path& path) {
   return fs::exists(path / "manifest.json") || (fs::exists(path / "config.yaml") && fs::is_directory(path / "checkpoints"));
 }
 
-std::unique_ptr<Policy> load_run_policy(const fs::path& path, const envs::EnvSpec& env, std::uint64_t seed,
+std::unique_ptr<core::Policy> load_run_policy(const fs::path& path, const core::EnvSpec& env, std::uint64_t seed,
                                         bool deterministic) {
   const bool checkpoint_dir = fs::exists(path / "manifest.json");
   const fs::path run = checkpoint_dir ? path.parent_path().parent_path() : path;

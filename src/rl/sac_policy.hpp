@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "envs/env.hpp"
-#include "rl/policy.hpp"
+#include "core/env.hpp"
+#include "core/policy.hpp"
 
 namespace etank::rl {
 
@@ -16,7 +16,7 @@ bool is_run_or_checkpoint(const std::filesystem::path& path);
 
 // Throws UserError when the directory is not a run/checkpoint, its config or checkpoint is unreadable or
 // corrupt, or its networks do not fit the environment's observation/action sizes.
-std::unique_ptr<Policy> load_run_policy(const std::filesystem::path& path, const envs::EnvSpec& env,
+std::unique_ptr<core::Policy> load_run_policy(const std::filesystem::path& path, const core::EnvSpec& env,
                                         std::uint64_t seed, bool deterministic = true);
 
 }  // namespace etank::rl

@@ -20,7 +20,7 @@ namespace {
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 
-class TorchScriptPolicy final : public Policy {
+class TorchScriptPolicy final : public core::Policy {
  public:
   TorchScriptPolicy(torch::jit::Module module, std::string name, std::size_t observation_size, std::size_t action_size)
       : module_(std::move(module)),
@@ -93,7 +93,7 @@ void export_deterministic_actor(SacAgent& agent, const std::filesystem::path& pa
   io::write_file_atomic(path, bytes.str());
 }
 
-std::unique_ptr<Policy> load_torchscript_policy(const std::filesystem::path& path, const envs::EnvSpec& env) {
+std::unique_ptr<core::Policy> load_torchscript_policy(const std::filesystem::path& path, const core::EnvSpec& env) {
   const std::string name = path.string();
   if (!std::filesystem::is_regular_file(path)) throw UserError(fmt::format("policy torchscript:{}: no such file", name));
   torch::jit::Module module;

@@ -9,8 +9,8 @@
 #include <span>
 #include <string>
 
-#include "envs/env.hpp"
-#include "rl/policy.hpp"
+#include "core/env.hpp"
+#include "core/policy.hpp"
 
 namespace etank::rl {
 
@@ -22,6 +22,6 @@ void export_deterministic_actor(SacAgent& agent, const std::filesystem::path& pa
 // Loads FILE.pt and checks it once on a zero observation. Throws UserError when the file is missing or
 // not TorchScript, when forward fails on a [1, O] float tensor, or when its output size differs from the
 // environment's action size.
-std::unique_ptr<Policy> load_torchscript_policy(const std::filesystem::path& path, const envs::EnvSpec& env);
+std::unique_ptr<core::Policy> load_torchscript_policy(const std::filesystem::path& path, const core::EnvSpec& env);
 
 }  // namespace etank::rl

@@ -100,7 +100,7 @@ class Training {
  private:
   void collect_step(int step_in_rollout);
   void start_episode();
-  void check_episode_length(const envs::StepResult& result) const;
+  void check_episode_length(const core::StepResult& result) const;
   void update_once();
   bool may_update() const {
     return buffer_.size() >= static_cast<std::size_t>(config_.sac.batch_size) &&
@@ -116,7 +116,7 @@ class Training {
   const config::TrainConfig& config_;
   const TrainOptions& options_;
   const config::ScheduleSection& schedule_;
-  std::unique_ptr<envs::Env> env_, eval_env_;
+  std::unique_ptr<core::Env> env_, eval_env_;
   SacAgent agent_;
   ReplayBuffer buffer_;
   LoopState state_;
@@ -219,7 +219,7 @@ void Training::start_episode() {
 
 // The episode length is the schedule's, not whatever the environment happens to default to: an environment
 // that cuts earlier or later than asked would train on another schedule without a word.
-void Training::check_episode_length(const envs::StepResult& result) const {
+void Training::check_episode_length(const core::StepResult& result) const {
   const bool limit_reached = episode_.steps >= schedule_.training_episode_steps;
   if (result.truncated != (limit_reached && !result.terminated) && !(result.truncated && result.terminated)) {
     throw UserError(fmt::format(
@@ -244,7 +244,7 @@ void Training::collect_step(int step_in_rollout) {
   if (config_.exploration.action_noise_std > 0.0)
     for (double& a : action_) a = std::clamp(a + action_noise_(state_.explore_rng), -1.0, 1.0);
 
-  const envs::StepResult result = env_->step(action_);
+  const core::StepResult result = env_->step(action_);
   guard_.check_reward(where, result.reward);
   guard_.check_values(where, "the observation", result.observation);
   next_observation_.assign(result.observation.begin(), result.observation.end());

@@ -19,7 +19,7 @@
 #include <ostream>
 
 #include "config/train_config.hpp"
-#include "envs/env.hpp"
+#include "core/env.hpp"
 
 namespace etank::rl {
 
@@ -29,7 +29,7 @@ struct TrainOptions {
   // Builds an environment whose episodes are cut (truncated) after max_episode_steps agent steps: the trainer
   // asks for schedule.training_episode_steps to train and evaluation.episode_steps to evaluate, and stops with a
   // UserError if an environment does not keep to it.
-  std::function<std::unique_ptr<envs::Env>(int max_episode_steps)> make_env;
+  std::function<std::unique_ptr<core::Env>(int max_episode_steps)> make_env;
   std::ostream* log = nullptr;  // progress lines (nullptr: silent)
   bool progress_bar = false;    // redraw one line (terminal) instead of one line per epoch
 };

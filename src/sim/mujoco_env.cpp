@@ -133,7 +133,7 @@ void MujocoEnv::clear_external_wrenches() {
   wrenched_bodies_.clear();
 }
 
-envs::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
+core::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   if (seed) rng_.seed(*seed);
   mj_resetData(model_.get(), data_.get());
   clear_external_wrenches();
@@ -146,13 +146,13 @@ envs::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   std::fill(tau_mean_.begin(), tau_mean_.end(), 0.0);
   observe(*data_, observation_);
   require_finite_outputs(spec_.name, data_->time, observation_, 0.0);
-  envs::ResetResult result;
+  core::ResetResult result;
   result.observation = observation_;
-  result.info = make_info(0.0, 0.0, envs::StepInfo::kNotAvailable);
+  result.info = make_info(0.0, 0.0, core::StepInfo::kNotAvailable);
   return result;
 }
 
-envs::StepResult MujocoEnv::step(std::span<const double> action) {
+core::StepResult MujocoEnv::step(std::span<const double> action) {
   check_action(action);
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   double delta_e_j = 0.0;
@@ -169,7 +169,7 @@ envs::StepResult MujocoEnv::step(std::span<const double> action) {
   const double residual_j = monitor_.record(storage_j_, storage_after_j, port_work_j);
   storage_j_ = storage_after_j;
 
-  envs::StepResult result;
+  core::StepResult result;
   observe(*data_, observation_);
   result.observation = observation_;
   result.reward = reward(*data_, tau_mean_);
@@ -270,13 +270,13 @@ void MujocoEnv::check_simulation_healthy() const {
   }
 }
 
-envs::StepInfo MujocoEnv::make_info(double delta_e_j, double port_work_j, double residual_j) {
+core::StepInfo MujocoEnv::make_info(double delta_e_j, double port_work_j, double residual_j) {
   for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) {
     q_[i] = data_->qpos[accounted_qpos_[i]];
     qdot_[i] = data_->qvel[accounted_dofs_[i]];
   }
   compute_metrics(*data_, metrics_);
-  envs::StepInfo info;
+  core::StepInfo info;
   info.delta_e_j = delta_e_j;
   info.tank_level_j = tank_.level();
   info.energy_spent_j = tank_.spent();

@@ -30,7 +30,7 @@
 #include <string_view>
 #include <vector>
 
-#include "envs/env.hpp"
+#include "core/env.hpp"
 #include "sim/model.hpp"
 #include "sim/transducer.hpp"
 #include "tank/energy_tank.hpp"
@@ -57,11 +57,11 @@ struct PhysicsOptions {
 
 using TransducerFactory = std::function<std::unique_ptr<Transducer>(const mjModel&)>;
 
-class MujocoEnv : public envs::Env {
+class MujocoEnv : public core::Env {
  public:
-  const envs::EnvSpec& spec() const override { return spec_; }
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) final;
-  envs::StepResult step(std::span<const double> action) final;
+  const core::EnvSpec& spec() const override { return spec_; }
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) final;
+  core::StepResult step(std::span<const double> action) final;
 
   // The environment port (the paper's s-environment): a wrench held on a body until changed or reset,
   // as MuJoCo's xfrc_applied — world frame, acting at the body's centre of mass. Its work over each substep
@@ -101,12 +101,12 @@ class MujocoEnv : public envs::Env {
   double substep_port_work_j() const;
   void save_substep_start();
   void check_simulation_healthy() const;
-  envs::StepInfo make_info(double delta_e_j, double port_work_j, double residual_j);
+  core::StepInfo make_info(double delta_e_j, double port_work_j, double residual_j);
 
   ModelPtr model_;
   DataPtr data_;
   std::unique_ptr<Transducer> transducer_;
-  envs::EnvSpec spec_;
+  core::EnvSpec spec_;
   int substeps_ = 1;
   bool gate_enabled_;
   tank::EnergyTank tank_;

@@ -5,7 +5,7 @@
 
 namespace etank::wrappers {
 
-ExtendedState::ExtendedState(std::unique_ptr<envs::Env> inner, double initial_energy_j)
+ExtendedState::ExtendedState(std::unique_ptr<core::Env> inner, double initial_energy_j)
     : EnvWrapper(std::move(inner)), spec_(inner_->spec()), initial_energy_j_(initial_energy_j) {
   assert(initial_energy_j_ > 0.0);
   spec_.observation_size += 1;
@@ -19,14 +19,14 @@ std::span<const double> ExtendedState::extend(std::span<const double> observatio
   return observation_;
 }
 
-envs::ResetResult ExtendedState::reset(std::optional<std::uint64_t> seed) {
-  envs::ResetResult result = inner_->reset(seed);
+core::ResetResult ExtendedState::reset(std::optional<std::uint64_t> seed) {
+  core::ResetResult result = inner_->reset(seed);
   result.observation = extend(result.observation, result.info.tank_level_j);
   return result;
 }
 
-envs::StepResult ExtendedState::step(std::span<const double> action) {
-  envs::StepResult result = inner_->step(action);
+core::StepResult ExtendedState::step(std::span<const double> action) {
+  core::StepResult result = inner_->step(action);
   result.observation = extend(result.observation, result.info.tank_level_j);
   return result;
 }

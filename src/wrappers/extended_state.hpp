@@ -9,15 +9,15 @@ namespace etank::wrappers {
 
 class ExtendedState final : public EnvWrapper {
  public:
-  ExtendedState(std::unique_ptr<envs::Env> inner, double initial_energy_j);  // e0 > 0
-  const envs::EnvSpec& spec() const override { return spec_; }
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  envs::StepResult step(std::span<const double> action) override;
+  ExtendedState(std::unique_ptr<core::Env> inner, double initial_energy_j);  // e0 > 0
+  const core::EnvSpec& spec() const override { return spec_; }
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  core::StepResult step(std::span<const double> action) override;
 
  private:
   std::span<const double> extend(std::span<const double> observation, double tank_level_j);
 
-  envs::EnvSpec spec_;
+  core::EnvSpec spec_;
   double initial_energy_j_;
   std::vector<double> observation_;
 };

@@ -6,8 +6,8 @@
 
 namespace etank::wrappers {
 
-ExtendedTermination::ExtendedTermination(std::unique_ptr<envs::Env> inner) : EnvWrapper(std::move(inner)) {
-  const envs::EnvSpec& spec = inner_->spec();
+ExtendedTermination::ExtendedTermination(std::unique_ptr<core::Env> inner) : EnvWrapper(std::move(inner)) {
+  const core::EnvSpec& spec = inner_->spec();
   if (spec.reward_min < 0.0) {
     throw UserError(fmt::format(
         "--tank extended_termination needs non-negative rewards, but environment '{}' has rewards down to "
@@ -18,8 +18,8 @@ ExtendedTermination::ExtendedTermination(std::unique_ptr<envs::Env> inner) : Env
   }
 }
 
-envs::StepResult ExtendedTermination::step(std::span<const double> action) {
-  envs::StepResult result = inner_->step(action);
+core::StepResult ExtendedTermination::step(std::span<const double> action) {
+  core::StepResult result = inner_->step(action);
   if (result.info.tank_depleted) result.terminated = true;
   return result;
 }

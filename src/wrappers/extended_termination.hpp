@@ -10,8 +10,8 @@ class ExtendedTermination final : public EnvWrapper {
  public:
   // Throws UserError when spec().reward_min < 0: with negative rewards and episodes of variable length, an
   // agent can raise its return by depleting the tank on purpose (Sec. IV requires non-negative rewards).
-  explicit ExtendedTermination(std::unique_ptr<envs::Env> inner);
-  envs::StepResult step(std::span<const double> action) override;
+  explicit ExtendedTermination(std::unique_ptr<core::Env> inner);
+  core::StepResult step(std::span<const double> action) override;
 };
 
 }  // namespace etank::wrappers

@@ -44,11 +44,10 @@ std::string to_string(const ForceFieldConfig& config) {
                      config.start_step);
 }
 
-ForceField::ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics,
-                       const ForceFieldConfig& config)
+ForceField::ForceField(std::unique_ptr<core::Env> inner, const ForceFieldConfig& config)
     : EnvWrapper(std::move(inner)),
-      physics_(physics),
-      body_id_(resolve_body(physics, config.body)),
+      physics_(mujoco_env_below(*inner_, "--force")),
+      body_id_(resolve_body(physics_, config.body)),
       start_step_(config.start_step) {
   if (body_id_ == 0) throw UserError("--force: the world body cannot be pushed; name a moving body");
   for (int axis = 0; axis < 3; ++axis) {
@@ -57,12 +56,12 @@ ForceField::ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics
   }
 }
 
-envs::ResetResult ForceField::reset(std::optional<std::uint64_t> seed) {
+core::ResetResult ForceField::reset(std::optional<std::uint64_t> seed) {
   step_ = 0;
   return inner_->reset(seed);  // MujocoEnv::reset clears every external wrench
 }
 
-envs::StepResult ForceField::step(std::span<const double> action) {
+core::StepResult ForceField::step(std::span<const double> action) {
   if (step_ >= start_step_) physics_.set_external_wrench(body_id_, force_n_, torque_nm_);
   ++step_;
   return inner_->step(action);

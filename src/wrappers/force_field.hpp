@@ -26,11 +26,11 @@ std::string to_string(const ForceFieldConfig& config);
 
 class ForceField final : public EnvWrapper {
  public:
-  // physics is the MujocoEnv at the bottom of `inner` (it stays owned by inner). Throws UserError for an
-  // unknown body, listing the bodies.
-  ForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const ForceFieldConfig& config);
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  envs::StepResult step(std::span<const double> action) override;
+  // Pushes the MujocoEnv at the bottom of `inner` (inner->unwrapped()). Throws UserError when that is not a
+  // MuJoCo environment or has no such body (listing the bodies).
+  ForceField(std::unique_ptr<core::Env> inner, const ForceFieldConfig& config);
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  core::StepResult step(std::span<const double> action) override;
 
  private:
   sim::MujocoEnv& physics_;

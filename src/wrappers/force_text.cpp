@@ -7,8 +7,17 @@
 #include <system_error>
 
 #include "io/error.hpp"
+#include "sim/mujoco_env.hpp"
 
 namespace etank::wrappers {
+
+sim::MujocoEnv& mujoco_env_below(core::Env& env, std::string_view who) {
+  auto* physics = dynamic_cast<sim::MujocoEnv*>(&env.unwrapped());
+  if (physics == nullptr)
+    throw UserError(fmt::format("{}: environment '{}' is not a MuJoCo environment, so it has no bodies to push", who,
+                                env.spec().name));
+  return *physics;
+}
 
 void malformed_force_text(std::string_view text, std::string_view why, std::string_view flag, std::string_view form) {
   throw UserError(fmt::format("malformed {} '{}': {} (expected {})", flag, text, why, form));

@@ -1,11 +1,22 @@
 #pragma once
-// The text form shared by the force-field flags and config keys: "BODY:X,Y,Z" followed by an optional tail
+// What the force fields share: the MuJoCo environment they push, and the text form of their flags and config keys: "BODY:X,Y,Z" followed by an optional tail
 // after a separator character — `--force BODY:FX,FY,FZ[@STEP]`, `--force-periodic BODY:FX,FY,FZ~HZ`.
 #include <array>
 #include <string>
 #include <string_view>
 
+namespace etank::sim {
+class MujocoEnv;
+}
+namespace etank::core {
+class Env;
+}
+
 namespace etank::wrappers {
+
+// The MuJoCo environment at the bottom of `env` (env.unwrapped()), which a force field pushes. Throws UserError
+// naming `who` when the stack is not a MuJoCo one.
+sim::MujocoEnv& mujoco_env_below(core::Env& env, std::string_view who);
 
 struct ForceText {
   std::string body;

@@ -35,9 +35,11 @@ std::string to_string(const PeriodicForce& force) {
                      force.amplitude_n * force.direction[1], force.amplitude_n * force.direction[2], force.frequency_hz);
 }
 
-PeriodicForceField::PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics,
-                                       const PeriodicForce& force)
-    : EnvWrapper(std::move(inner)), physics_(physics), body_id_(physics.body_id(force.body)), force_(force) {
+PeriodicForceField::PeriodicForceField(std::unique_ptr<core::Env> inner, const PeriodicForce& force)
+    : EnvWrapper(std::move(inner)),
+      physics_(mujoco_env_below(*inner_, "--force-periodic")),
+      body_id_(physics_.body_id(force.body)),
+      force_(force) {
   if (body_id_ == 0) throw UserError("--force-periodic: the world body cannot be pushed; name a moving body");
   if (!std::isfinite(force.amplitude_n) || force.amplitude_n < 0.0) {
     throw UserError(fmt::format("force field amplitude {} N: must be finite and >= 0", force.amplitude_n));
@@ -47,12 +49,12 @@ PeriodicForceField::PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::Mu
   }
 }
 
-envs::ResetResult PeriodicForceField::reset(std::optional<std::uint64_t> seed) {
+core::ResetResult PeriodicForceField::reset(std::optional<std::uint64_t> seed) {
   step_ = 0;
   return inner_->reset(seed);  // the base clears external wrenches on reset
 }
 
-envs::StepResult PeriodicForceField::step(std::span<const double> action) {
+core::StepResult PeriodicForceField::step(std::span<const double> action) {
   const double t_s = step_ * spec().control_dt_s;
   const double magnitude_n = force_.amplitude_n * std::sin(2.0 * std::numbers::pi * force_.frequency_hz * t_s);
   const double force_n[3] = {magnitude_n * force_.direction[0], magnitude_n * force_.direction[1],

@@ -30,11 +30,11 @@ std::string to_string(const PeriodicForce& force);
 // F_k = A sin(2π f t_k) · direction at agent step k (t_k = k · control_dt), on the body's centre of mass.
 class PeriodicForceField final : public EnvWrapper {
  public:
-  // physics: the MujocoEnv at the bottom of inner. Throws UserError for an unknown body (listing the bodies)
-  // or a non-finite/negative amplitude or frequency.
-  PeriodicForceField(std::unique_ptr<envs::Env> inner, sim::MujocoEnv& physics, const PeriodicForce& force);
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  envs::StepResult step(std::span<const double> action) override;
+  // Pushes the MujocoEnv at the bottom of inner (inner->unwrapped()). Throws UserError when that is not a MuJoCo
+  // environment, for an unknown body (listing the bodies) or a non-finite/negative amplitude or frequency.
+  PeriodicForceField(std::unique_ptr<core::Env> inner, const PeriodicForce& force);
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  core::StepResult step(std::span<const double> action) override;
 
  private:
   sim::MujocoEnv& physics_;

@@ -4,18 +4,18 @@
 
 namespace etank::wrappers {
 
-TimeLimit::TimeLimit(std::unique_ptr<envs::Env> inner, int max_steps)
+TimeLimit::TimeLimit(std::unique_ptr<core::Env> inner, int max_steps)
     : EnvWrapper(std::move(inner)), max_steps_(max_steps) {
   assert(max_steps_ >= 1);
 }
 
-envs::ResetResult TimeLimit::reset(std::optional<std::uint64_t> seed) {
+core::ResetResult TimeLimit::reset(std::optional<std::uint64_t> seed) {
   elapsed_steps_ = 0;
   return inner_->reset(seed);
 }
 
-envs::StepResult TimeLimit::step(std::span<const double> action) {
-  envs::StepResult result = inner_->step(action);
+core::StepResult TimeLimit::step(std::span<const double> action) {
+  core::StepResult result = inner_->step(action);
   ++elapsed_steps_;
   if (elapsed_steps_ >= max_steps_) result.truncated = true;
   return result;

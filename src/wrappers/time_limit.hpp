@@ -7,9 +7,9 @@ namespace etank::wrappers {
 
 class TimeLimit final : public EnvWrapper {
  public:
-  TimeLimit(std::unique_ptr<envs::Env> inner, int max_steps);  // max_steps >= 1
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
-  envs::StepResult step(std::span<const double> action) override;
+  TimeLimit(std::unique_ptr<core::Env> inner, int max_steps);  // max_steps >= 1
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override;
+  core::StepResult step(std::span<const double> action) override;
 
  private:
   int max_steps_;

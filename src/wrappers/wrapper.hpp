@@ -6,24 +6,25 @@
 #include <span>
 #include <utility>
 
-#include "envs/env.hpp"
+#include "core/env.hpp"
 
 namespace etank::wrappers {
 
-class EnvWrapper : public envs::Env {
+class EnvWrapper : public core::Env {
  public:
-  explicit EnvWrapper(std::unique_ptr<envs::Env> inner) : inner_(std::move(inner)) {}
-  const envs::EnvSpec& spec() const override { return inner_->spec(); }
-  envs::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override {
+  explicit EnvWrapper(std::unique_ptr<core::Env> inner) : inner_(std::move(inner)) {}
+  const core::EnvSpec& spec() const override { return inner_->spec(); }
+  core::ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) override {
     return inner_->reset(seed);
   }
-  envs::StepResult step(std::span<const double> action) override { return inner_->step(action); }
+  core::StepResult step(std::span<const double> action) override { return inner_->step(action); }
+  core::Env& unwrapped() override { return inner_->unwrapped(); }
 
-  envs::Env& inner() { return *inner_; }
-  const envs::Env& inner() const { return *inner_; }
+  core::Env& inner() { return *inner_; }
+  const core::Env& inner() const { return *inner_; }
 
  protected:
-  std::unique_ptr<envs::Env> inner_;
+  std::unique_ptr<core::Env> inner_;
 };
 
 }  // namespace etank::wrappers

@@ -1,7 +1,7 @@
 find_package(nlohmann_json REQUIRED)
 etank_add_test(door_test
   SOURCES door_model_test.cpp joint_velocity_transducer_test.cpp door_env_test.cpp door_expert_test.cpp
-  LIBS etank_sim etank_experiments)
+  LIBS etank_stack etank_experiments)
 etank_add_test(door_cli_test
   SOURCES door_cli_test.cpp
   LIBS etank_io nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@
 
 #include "envs/door.hpp"
 #include "envs/door_expert.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "sim/joint_velocity_transducer.hpp"
 #include "sim/model.hpp"
 
@@ -31,7 +31,7 @@ std::unique_ptr<sim::MujocoEnv> make_door_env(bool gate = false, double initial_
 
 TEST(DoorEnv, SpecIsThePapersDoorOpening) {
   const auto env = make_door_env();
-  const envs::EnvSpec& spec = env->spec();
+  const core::EnvSpec& spec = env->spec();
   EXPECT_EQ(spec.name, "door");
   EXPECT_EQ(spec.observation_size, O::size);
   EXPECT_EQ(spec.action_size, 7u);
@@ -44,11 +44,11 @@ TEST(DoorEnv, SpecIsThePapersDoorOpening) {
 }
 
 TEST(DoorEnv, RegisteredAsDoor) {
-  envs::EnvConfig config;
+  stack::EnvConfig config;
   config.name = "door";
-  const auto env = envs::make_env(config);
+  const auto env = stack::make_env(config);
   EXPECT_EQ(env->spec().name, "door");
-  const auto names = envs::known_env_names();
+  const auto names = stack::known_env_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "door"), names.end());
 }
 

@@ -13,6 +13,7 @@
 #include "envs/door_expert.hpp"
 #include "experiments/door_study.hpp"
 #include "sim/model.hpp"
+#include "stack/registry.hpp"
 
 namespace etank {
 namespace {
@@ -28,17 +29,17 @@ struct EpisodeOutcome {
 
 EpisodeOutcome run_expert(std::uint64_t seed, bool gate, double initial_energy_j, double field_amplitude_n,
                           int max_steps = 500, bool stop_on_success = false) {
-  sim::PhysicsOptions physics;
-  physics.tank.initial_energy_j = initial_energy_j;
-  physics.gate_enabled = gate;
-  std::unique_ptr<sim::MujocoEnv> door = envs::make_door(sim::find_asset(envs::kDoorAsset), physics);
-  sim::MujocoEnv& bottom = *door;
-  std::unique_ptr<envs::Env> env = std::move(door);
+  stack::EnvConfig config;
+  config.name = "door";
+  config.tank.initial_energy_j = initial_energy_j;
+  config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
+  config.max_episode_steps = max_steps;
   if (field_amplitude_n > 0.0) {
     wrappers::PeriodicForce force;
     force.amplitude_n = field_amplitude_n;
-    env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), bottom, force);
+    config.periodic_force = force;
   }
+  const std::unique_ptr<core::Env> env = stack::make_env(config);
   envs::DoorExpert expert(sim::find_asset(envs::kDoorAsset));
   expert.reset(seed);
   const auto reset = env->reset(seed);

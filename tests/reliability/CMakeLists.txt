@@ -2,21 +2,21 @@
 if(TARGET etank_rl AND TARGET etank_sim)
   etank_add_test(bad_input_test
     SOURCES bad_input_test.cpp
-    LIBS etank_rl etank_sim etank_config)
+    LIBS etank_rl etank_stack etank_config)
   add_dependencies(bad_input_test etank)
   etank_use_torch_pch(bad_input_test)
 endif()
 if(TARGET etank_rl AND TARGET etank_sim)
   etank_add_test(crash_resume_test
     SOURCES crash_resume_test.cpp
-    LIBS etank_rl etank_sim etank_config)
+    LIBS etank_rl etank_stack etank_config)
   add_dependencies(crash_resume_test etank)
   etank_use_torch_pch(crash_resume_test)
 endif()
 if(TARGET etank_rl AND TARGET etank_experiments)
   etank_add_test(fuzz_regression_test
     SOURCES fuzz_regression_test.cpp
-    LIBS etank_rl etank_experiments etank_sim etank_config)
+    LIBS etank_rl etank_experiments etank_stack etank_config)
   target_include_directories(fuzz_regression_test PRIVATE ${PROJECT_SOURCE_DIR})
   etank_use_torch_pch(fuzz_regression_test)
   # The checkpoint loader under blind seeded mutation for a given time (scripts/fuzz), where libFuzzer
@@ -29,5 +29,5 @@ endif()
 if(TARGET etank_experiments AND TARGET etank_sim)
   etank_add_test(numerical_guard_test
     SOURCES numerical_guard_test.cpp
-    LIBS etank_experiments etank_sim)
+    LIBS etank_experiments etank_stack)
 endif()

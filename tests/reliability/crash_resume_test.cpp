@@ -119,7 +119,7 @@ int check_progress(const fs::path& path) {
 }
 
 // Loads checkpoints/latest into an agent built from the run's own config; returns its epoch (-1 if none).
-int check_latest_checkpoint(const fs::path& run, const envs::EnvSpec& spec) {
+int check_latest_checkpoint(const fs::path& run, const core::EnvSpec& spec) {
   const fs::path latest = run / "checkpoints" / "latest";
   if (!fs::exists(latest)) return -1;
   const config::TrainConfig config = config::load_train_config((run / "config.yaml").string());
@@ -139,7 +139,7 @@ bool is_known_temporary(const std::string& name) {
   return name.find(".tmp-") != std::string::npos || name.ends_with(".staging") || name.ends_with(".previous");
 }
 
-void check_run_directory(const fs::path& run, const envs::EnvSpec& spec) {
+void check_run_directory(const fs::path& run, const core::EnvSpec& spec) {
   if (!fs::exists(run / "config.yaml")) return;  // killed before the run directory was written
   EXPECT_NO_THROW(config::load_train_config((run / "config.yaml").string()));
   const int progress_epochs = fs::exists(run / "progress.csv") ? check_progress(run / "progress.csv") : 0;
@@ -160,7 +160,7 @@ TEST(CrashResume, KilledTrainingResumesToACompleteConsistentRun) {
   const fs::path ws = fresh_directory("crash_resume");
   write_text(ws / "c.yaml", tiny_config_yaml());
   const fs::path run = ws / "run", log = ws / "train.log";
-  const auto env = envs::make_env(envs::EnvConfig{});
+  const auto env = stack::make_env(stack::EnvConfig{});
   std::mt19937_64 rng(kKillSeed);
   // A third of the kills land at a random moment after start (start-up, warm-up, the first epoch), the
   // others at a random delay after an epoch's progress row (in and around the checkpoint writes).

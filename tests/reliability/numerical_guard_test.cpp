@@ -6,10 +6,10 @@
 #include <limits>
 #include <vector>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/rollout.hpp"
 #include "io/error.hpp"
-#include "rl/scripted_policies.hpp"
+#include "policies/scripted_policies.hpp"
 
 namespace etank {
 namespace {
@@ -18,7 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // An environment that reports one poisoned value at a chosen step (reset = step -1).
-class PoisonedEnv final : public envs::Env {
+class PoisonedEnv final : public core::Env {
  public:
   enum class Where { observation, reward };
   PoisonedEnv(int poisoned_step, Where where, double poison)
@@ -29,15 +29,15 @@ class PoisonedEnv final : public envs::Env {
     spec_.max_episode_steps = 10;
     spec_.control_dt_s = 0.1;
   }
-  const envs::EnvSpec& spec() const override { return spec_; }
-  envs::ResetResult reset(std::optional<std::uint64_t>) override {
+  const core::EnvSpec& spec() const override { return spec_; }
+  core::ResetResult reset(std::optional<std::uint64_t>) override {
     step_ = 0;
     observation_ = {0.0, 1.0};
     if (poisoned_step_ < 0) observation_[1] = poison_;
     return {observation_, {}};
   }
-  envs::StepResult step(std::span<const double>) override {
-    envs::StepResult result;
+  core::StepResult step(std::span<const double>) override {
+    core::StepResult result;
     observation_ = {0.1 * step_, 1.0};
     result.reward = 1.0;
     if (step_ == poisoned_step_) (where_ == Where::observation ? observation_[0] : result.reward) = poison_;
@@ -47,7 +47,7 @@ class PoisonedEnv final : public envs::Env {
   }
 
  private:
-  envs::EnvSpec spec_;
+  core::EnvSpec spec_;
   int poisoned_step_;
   Where where_;
   double poison_;
@@ -55,8 +55,8 @@ class PoisonedEnv final : public envs::Env {
   std::vector<double> observation_;
 };
 
-std::string rollout_error(envs::Env& env) {
-  rl::ZeroPolicy policy(1);
+std::string rollout_error(core::Env& env) {
+  policies::ZeroPolicy policy(1);
   try {
     experiments::run_rollout(env, policy, {});
   } catch (const UserError& error) {
@@ -90,7 +90,7 @@ TEST(NumericalGuards, CleanEnvironmentPassesTheGuards) {
 }
 
 TEST(NumericalGuards, PendulumRefusesNonFiniteActionsNamingTheComponent) {
-  auto env = envs::make_env(envs::EnvConfig{});
+  auto env = stack::make_env(stack::EnvConfig{});
   env->reset(0);
   for (double bad : {kNaN, kInf, -kInf}) {
     const std::vector<double> action = {bad};
@@ -101,9 +101,9 @@ TEST(NumericalGuards, PendulumRefusesNonFiniteActionsNamingTheComponent) {
 // A force no pendulum can take: MuJoCo would silently reset the blown-up state; the environment refuses
 // with a UserError (the CLI's one-line exit 2), not an internal error.
 TEST(NumericalGuards, DivergingPhysicsIsAUserErrorNamingTheEnvironment) {
-  envs::EnvConfig config;
+  stack::EnvConfig config;
   config.force_field = wrappers::parse_force_field("rod:1e30,1e30,1e30");
-  auto env = envs::make_env(config);
+  auto env = stack::make_env(config);
   env->reset(0);
   const std::vector<double> action = {0.0};
   try {

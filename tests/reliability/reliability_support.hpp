@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "config/train_config.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/replay_buffer.hpp"
@@ -66,7 +66,7 @@ inline config::TrainConfig tiny_train_config() {
 
 // A run directory as `etank train` leaves it (config.yaml + checkpoints/latest) for the Pendulum.
 inline fs::path make_run_directory(const fs::path& run, const config::TrainConfig& config = tiny_train_config()) {
-  const auto env = envs::make_env(envs::EnvConfig{});
+  const auto env = stack::make_env(stack::EnvConfig{});
   const auto& spec = env->spec();
   rl::SacAgent agent(config, spec.observation_size, spec.action_size, 1);
   rl::ReplayBuffer buffer(static_cast<std::size_t>(config.sac.buffer_capacity), spec.observation_size,

@@ -20,5 +20,5 @@ endif()
 if(TARGET etank_sim)
   etank_add_test(rl_learning_test
     SOURCES learning_test.cpp
-    LIBS etank_rl etank_sim)
+    LIBS etank_rl etank_stack)
 endif()

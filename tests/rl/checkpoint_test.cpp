@@ -142,7 +142,7 @@ TEST_F(CheckpointTest, ExportedTorchScriptActsAsTheDeterministicActor) {
   SacAgent agent(small_config(), 3, 1, 1);
   train_a_little(agent);  // also gives the observation normaliser non-trivial statistics
   export_deterministic_actor(agent, dir_ / "policy.pt");
-  envs::EnvSpec spec;
+  core::EnvSpec spec;
   spec.name = "test";
   spec.observation_size = 3;
   spec.action_size = 1;

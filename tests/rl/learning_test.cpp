@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "config/train_config.hpp"
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "rl/sac_policy.hpp"
 #include "runtime/blas.hpp"
 #include "rl/trainer.hpp"
@@ -83,11 +83,11 @@ SeedOutcome train_and_evaluate(const config::TrainConfig& config, const std::str
   TrainOptions options;
   options.run_dir = dir;
   options.make_env = [&config](int max_episode_steps) {
-    return envs::make_env(envs::env_config_of(config, max_episode_steps));
+    return stack::make_env(stack::env_config_of(config, max_episode_steps));
   };
   train(config, options);
 
-  auto eval_env = envs::make_env(envs::env_config_of(config, 500));
+  auto eval_env = stack::make_env(stack::env_config_of(config, 500));
   auto policy = load_run_policy(dir, eval_env->spec(), 0);
   std::vector<double> observation, action(eval_env->spec().action_size);
   SeedOutcome outcome{config.run.seed, 0.0, 0};

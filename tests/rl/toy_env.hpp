@@ -9,11 +9,11 @@
 #include <stdexcept>
 
 #include "config/train_config.hpp"
-#include "envs/env.hpp"
+#include "core/env.hpp"
 
 namespace etank::testing_support {
 
-class ToyEnv final : public envs::Env {
+class ToyEnv final : public core::Env {
  public:
   explicit ToyEnv(int max_episode_steps = 20) {
     spec_.name = "toy";
@@ -22,8 +22,8 @@ class ToyEnv final : public envs::Env {
     spec_.max_episode_steps = max_episode_steps;
     spec_.control_dt_s = 0.02;
   }
-  const envs::EnvSpec& spec() const override { return spec_; }
-  envs::ResetResult reset(std::optional<std::uint64_t> seed) override {
+  const core::EnvSpec& spec() const override { return spec_; }
+  core::ResetResult reset(std::optional<std::uint64_t> seed) override {
     if (seed) rng_.seed(*seed);
     std::uniform_real_distribution<double> start(-1.0, 1.0);
     x_ = start(rng_);
@@ -32,12 +32,12 @@ class ToyEnv final : public envs::Env {
     observation_[0] = x_;
     return {observation_, {}};
   }
-  envs::StepResult step(std::span<const double> action) override {
+  core::StepResult step(std::span<const double> action) override {
     if (action.size() != 1 || !std::isfinite(action[0])) throw std::invalid_argument("toy: bad action");
     x_ = std::clamp(x_ + 0.2 * action[0], -1.0, 1.0);
     steps_ += 1;
     observation_[0] = x_;
-    envs::StepResult result;
+    core::StepResult result;
     result.observation = observation_;
     result.reward = 1.0 - std::abs(x_);
     result.terminated = std::abs(x_) < 0.05;
@@ -50,7 +50,7 @@ class ToyEnv final : public envs::Env {
   }
 
  private:
-  envs::EnvSpec spec_;
+  core::EnvSpec spec_;
   std::mt19937_64 rng_{0};
   double x_ = 0.0, spent_j_ = 0.0;
   int steps_ = 0;
@@ -80,7 +80,7 @@ inline config::TrainConfig toy_train_config(int epochs) {
 }
 
 // The factory a trainer is given: a ToyEnv cut at the requested episode length.
-inline std::unique_ptr<envs::Env> make_toy_env(int max_episode_steps) {
+inline std::unique_ptr<core::Env> make_toy_env(int max_episode_steps) {
   return std::make_unique<ToyEnv>(max_episode_steps);
 }
 

@@ -29,15 +29,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ToyEnv with one value replaced at its n-th step (counted over all episodes, 1-based); every_step poisons
 // all steps from n on.
-class PoisonedToyEnv final : public envs::Env {
+class PoisonedToyEnv final : public core::Env {
  public:
   enum class Where { observation, reward };
   PoisonedToyEnv(int max_episode_steps, std::int64_t poisoned_step, Where where, double poison, bool every_step = false)
       : inner_(max_episode_steps), poisoned_step_(poisoned_step), where_(where), poison_(poison), every_step_(every_step) {}
-  const envs::EnvSpec& spec() const override { return inner_.spec(); }
-  envs::ResetResult reset(std::optional<std::uint64_t> seed) override { return inner_.reset(seed); }
-  envs::StepResult step(std::span<const double> action) override {
-    envs::StepResult result = inner_.step(action);
+  const core::EnvSpec& spec() const override { return inner_.spec(); }
+  core::ResetResult reset(std::optional<std::uint64_t> seed) override { return inner_.reset(seed); }
+  core::StepResult step(std::span<const double> action) override {
+    core::StepResult result = inner_.step(action);
     steps_ += 1;
     observation_ = result.observation[0];
     if (steps_ == poisoned_step_ || (every_step_ && steps_ >= poisoned_step_))
@@ -82,7 +82,7 @@ class TrainerGuardTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   // The UserError message of a run that must stop ("" if it finished).
-  std::string stopped(const config::TrainConfig& config, std::function<std::unique_ptr<envs::Env>(int)> make_env,
+  std::string stopped(const config::TrainConfig& config, std::function<std::unique_ptr<core::Env>(int)> make_env,
                       bool resume = false) {
     TrainOptions options;
     options.run_dir = root_;

@@ -72,7 +72,7 @@ TEST_P(SubstepAccounting, SummedSubstepDeltaEEqualsTorqueTimesDisplacementOfTheR
   std::vector<double> q, mech_energy;
   for (double a : actions) {
     const double action[1] = {a};
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     summed_delta_e += step.info.delta_e_j;
     q.push_back(step.info.q[0]);
     mech_energy.push_back(step.info.mech_energy_j);
@@ -100,7 +100,7 @@ TEST(EnergyAccounting, LosslessMechanicalEnergyChangeEqualsActuatorWork) {
   const double energy_start = energy_before;
   for (double a : actions) {
     const double action[1] = {a};
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     // With the exact rule Δe is the actuator work wᵀΔq, so ΔE = Δe up to the RK4 error.
     largest_step_error =
         std::max(largest_step_error, std::abs(step.info.mech_energy_j - energy_before - step.info.delta_e_j));
@@ -120,7 +120,7 @@ TEST(EnergyAccounting, DampedModelDissipatesSoTheResidualIsNegative) {
   env->reset(5);
   const double action[1] = {1.0};
   for (int k = 0; k < 200; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     ASSERT_LE(step.info.passivity_residual_j, 1e-9) << "step " << k;
   }
   EXPECT_LT(env->passivity_monitor().max_residual_j(), 0.0);
@@ -133,7 +133,7 @@ TEST(EnergyAccounting, GateGivesZeroTorqueAfterDepletionForTheRestOfTheEpisode) 
   const double action[1] = {1.0};
   int depleted_at = -1;
   for (int k = 0; k < 500; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     if (depleted_at < 0) {
       if (step.info.tank_depleted) depleted_at = k;
       continue;
@@ -152,7 +152,7 @@ TEST(EnergyAccounting, WithoutGateTheTorqueFlowsOnAndTheTankGoesNegative) {
   auto env = make_pendulum_env(envs::kPendulumAsset, tank::UpdateRule::no_refill, /*gate=*/false, 0.3);
   env->reset(1);
   const double action[1] = {1.0};
-  envs::StepResult step;
+  core::StepResult step;
   for (int k = 0; k < 500; ++k) step = env->step(action);
   EXPECT_TRUE(step.info.tank_depleted);
   EXPECT_DOUBLE_EQ(step.info.tau[0], 5.0);
@@ -170,7 +170,7 @@ TEST(EnergyAccounting, ExternalWrenchWorkEqualsTheEnergyItInjects) {
   const double zero_action[1] = {0.0};
   for (int k = 0; k < 500; ++k) {
     env->set_external_wrench(rod, force_n, torque_nm);
-    const envs::StepResult step = env->step(zero_action);
+    const core::StepResult step = env->step(zero_action);
     largest_error =
         std::max(largest_error, std::abs(step.info.mech_energy_j - energy_before - step.info.port_work_j));
     total_port_work += std::abs(step.info.port_work_j);

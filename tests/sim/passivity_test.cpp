@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "test_support.hpp"
 #include "wrappers/force_field.hpp"
@@ -24,16 +24,16 @@ struct EpisodeEnergy {
   double port_work_j = 0.0;  // Σ W_k
 };
 
-EpisodeEnergy run_episode(envs::Env& env, rl::Policy& policy, std::uint64_t seed) {
+EpisodeEnergy run_episode(core::Env& env, core::Policy& policy, std::uint64_t seed) {
   EpisodeEnergy result;
   policy.reset(seed);
-  envs::ResetResult reset = env.reset(seed);
+  core::ResetResult reset = env.reset(seed);
   result.initial_mech_energy_j = reset.info.mech_energy_j;
   std::span<const double> observation = reset.observation;
   double action[1];
   for (bool done = false; !done;) {
     policy.act(observation, action);
-    const envs::StepResult step = env.step(action);
+    const core::StepResult step = env.step(action);
     result.max_residual_j = std::max(result.max_residual_j, step.info.passivity_residual_j);
     result.violations += step.info.passivity_residual_j > kToleranceJ;
     result.port_work_j += step.info.port_work_j;
@@ -45,8 +45,8 @@ EpisodeEnergy run_episode(envs::Env& env, rl::Policy& policy, std::uint64_t seed
   return result;
 }
 
-envs::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
-  envs::EnvConfig config = testing_support::pendulum_config(mode, e0);
+stack::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
+  stack::EnvConfig config = testing_support::pendulum_config(mode, e0);
   config.model_file = model;
   config.force_field = wrappers::parse_force_field("rod:0,2,-1.5@50");
   config.passivity_tolerance_j = kToleranceJ;
@@ -56,10 +56,10 @@ envs::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
 class PassivityWithTank : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PassivityWithTank, RandomAndPumpingPoliciesKeepTheResidualBelowTolerance) {
-  auto env = envs::make_env(config_for(GetParam(), tank::TankMode::inference, 2.0));
+  auto env = stack::make_env(config_for(GetParam(), tank::TankMode::inference, 2.0));
   auto random = experiments::make_policy("random", env->spec(), 9);
   testing_support::EnergyPumpingPolicy pumping;
-  for (rl::Policy* policy : {random.get(), static_cast<rl::Policy*>(&pumping)}) {
+  for (core::Policy* policy : {random.get(), static_cast<core::Policy*>(&pumping)}) {
     for (std::uint64_t seed = 0; seed < 3; ++seed) {
       const EpisodeEnergy e = run_episode(*env, *policy, seed);
       EXPECT_EQ(e.violations, 0) << GetParam() << " seed " << seed << ", max residual " << e.max_residual_j;
@@ -75,9 +75,9 @@ INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank,
 TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   // Lossless model, no gate: nothing limits the energy the pumping policy injects.
   testing_support::EnergyPumpingPolicy pumping;
-  auto off = envs::make_env(config_for("pendulum_lossless.xml", tank::TankMode::off, 2.0));
+  auto off = stack::make_env(config_for("pendulum_lossless.xml", tank::TankMode::off, 2.0));
   const EpisodeEnergy free = run_episode(*off, pumping, 0);
-  auto on = envs::make_env(config_for("pendulum_lossless.xml", tank::TankMode::inference, 2.0));
+  auto on = stack::make_env(config_for("pendulum_lossless.xml", tank::TankMode::inference, 2.0));
   const EpisodeEnergy gated = run_episode(*on, pumping, 0);
 
   const double bound_j = gated.initial_mech_energy_j + 2.0 + std::abs(gated.port_work_j);

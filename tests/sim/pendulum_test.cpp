@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "io/error.hpp"
 #include "sim/model.hpp"
 #include "test_support.hpp"
@@ -26,7 +26,7 @@ std::unique_ptr<sim::MujocoEnv> make_raw_pendulum(double initial_energy_j = 1.0,
 
 TEST(Pendulum, SpecMatchesThePaper) {
   auto env = make_raw_pendulum();
-  const envs::EnvSpec& spec = env->spec();
+  const core::EnvSpec& spec = env->spec();
   EXPECT_EQ(spec.name, "pendulum");
   EXPECT_EQ(spec.observation_size, 3u);
   EXPECT_EQ(spec.action_size, 1u);
@@ -45,7 +45,7 @@ TEST(Pendulum, ObservationRewardAndMetricFollowTheirDefinitions) {
   env->reset(3);
   const double action[1] = {0.7};
   for (int k = 0; k < 20; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     const double beta = env->data().qpos[0];
     const double rate = env->data().qvel[0];
     ASSERT_EQ(step.observation.size(), 3u);
@@ -71,7 +71,7 @@ TEST(Pendulum, ResetDrawsTheInitialAngleFromThePapersDistribution) {
   const int resets = 4000;
   double sum = 0.0, sum_sq = 0.0;
   for (int i = 0; i < resets; ++i) {
-    const envs::ResetResult reset = env->reset();
+    const core::ResetResult reset = env->reset();
     const double beta = reset.info.q[0];
     EXPECT_EQ(reset.info.qdot[0], 0.0);
     sum += beta;
@@ -85,9 +85,9 @@ TEST(Pendulum, ResetDrawsTheInitialAngleFromThePapersDistribution) {
 }
 
 TEST(Pendulum, ResetRestoresTheTankToE0) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::inference, 0.5));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 0.5));
   for (int episode = 0; episode < 3; ++episode) {
-    const envs::ResetResult reset = env->reset(episode);
+    const core::ResetResult reset = env->reset(episode);
     EXPECT_EQ(reset.info.tank_level_j, 0.5);
     EXPECT_EQ(reset.info.energy_spent_j, 0.0);
     EXPECT_FALSE(reset.info.tank_depleted);
@@ -101,10 +101,10 @@ TEST(Pendulum, ResetRestoresTheTankToE0) {
 TEST(Pendulum, SameSeedSameTrajectory) {
   auto first = make_raw_pendulum();
   auto second = make_raw_pendulum();
-  const envs::ResetResult a = first->reset(42);
-  const envs::ResetResult b = second->reset(42);
+  const core::ResetResult a = first->reset(42);
+  const core::ResetResult b = second->reset(42);
   EXPECT_EQ(a.info.q[0], b.info.q[0]);
-  const envs::ResetResult c = second->reset(43);
+  const core::ResetResult c = second->reset(43);
   EXPECT_NE(a.info.q[0], c.info.q[0]);
 }
 

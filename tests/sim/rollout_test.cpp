@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout_files.hpp"
 #include "io/error.hpp"
@@ -25,7 +25,7 @@ struct Files {
 
 Files rollout_files(const char* policy_spec, std::uint64_t seed,
                     tank::TankMode mode = tank::TankMode::inference) {
-  auto env = envs::make_env(pendulum_config(mode, 1.0));
+  auto env = stack::make_env(pendulum_config(mode, 1.0));
   auto policy = experiments::make_policy(policy_spec, env->spec(), seed);
   std::ostringstream steps;
   experiments::StepsCsvSink sink(steps, env->spec());
@@ -49,7 +49,7 @@ TEST(Rollout, SameSeedGivesIdenticalFiles) {
 }
 
 TEST(Rollout, EpisodeRecordsMatchTheSteps) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::extended_termination, 0.5));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_termination, 0.5));
   auto policy = experiments::make_policy("constant:1", env->spec(), 0);
   experiments::RolloutOptions options;
   options.episodes = 2;
@@ -82,7 +82,7 @@ TEST(Rollout, EpisodeRecordsMatchTheSteps) {
 }
 
 TEST(Rollout, UndepletedEpisodesReportMinusOneAsDepletionStep) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::inference, 100.0));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 100.0));
   auto policy = experiments::make_policy("zero", env->spec(), 0);
   experiments::RolloutOptions options;
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, options);
@@ -93,7 +93,7 @@ TEST(Rollout, UndepletedEpisodesReportMinusOneAsDepletionStep) {
   EXPECT_EQ(result.episodes[0].energy_spent_j, 0.0);
 }
 
-class NanAfter final : public rl::Policy {
+class NanAfter final : public core::Policy {
  public:
   explicit NanAfter(int steps) : steps_(steps) {}
   std::size_t action_size() const override { return 1; }
@@ -108,7 +108,7 @@ class NanAfter final : public rl::Policy {
 };
 
 TEST(Rollout, NonFiniteActionIsAUserErrorNamingEpisodeAndStep) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::off, 1.0));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::off, 1.0));
   NanAfter policy(7);
   experiments::RolloutOptions options;
   options.policy_name = "nan-test";
@@ -137,7 +137,7 @@ TEST(Rollout, FilesHaveTheDocumentedColumns) {
 }
 
 TEST(PolicyFactory, BuildsTheScriptedPolicies) {
-  envs::EnvSpec spec;
+  core::EnvSpec spec;
   spec.name = "two";
   spec.action_size = 2;
   spec.control_dt_s = 0.02;
@@ -174,7 +174,7 @@ TEST(PolicyFactory, BuildsTheScriptedPolicies) {
 }
 
 TEST(PolicyFactory, BadSpecificationsAreUserErrors) {
-  envs::EnvSpec spec;
+  core::EnvSpec spec;
   spec.name = "two";
   spec.action_size = 2;
   spec.control_dt_s = 0.02;

@@ -5,7 +5,7 @@
 #include "../support/allocation_counter.hpp"
 
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "wrappers/force_field.hpp"
 
 
@@ -13,11 +13,11 @@ namespace etank {
 namespace {
 
 TEST(StepAllocation, ResetAndStepAllocateNothing) {
-  envs::EnvConfig config;
+  stack::EnvConfig config;
   config.tank_mode = tank::TankMode::extended_state;
   config.tank.initial_energy_j = 0.5;  // depletes on the way: both gate paths are exercised
   config.force_field = wrappers::parse_force_field("rod:0,1,-1@10");
-  auto env = envs::make_env(config);
+  auto env = stack::make_env(config);
   env->reset(0);
   const long before = testing_support::allocations_so_far();
   bool depleted = false;

@@ -3,7 +3,7 @@
 
 #include <limits>
 
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 #include "io/error.hpp"
 #include "test_support.hpp"
 #include "wrappers/extended_state.hpp"
@@ -16,21 +16,21 @@ namespace {
 using testing_support::pendulum_config;
 
 TEST(TankModes, TimeLimitTruncatesAfter500StepsWithoutTerminating) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::off, 1.0));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::off, 1.0));
   env->reset(0);
   const double action[1] = {0.0};
   for (int k = 1; k <= 500; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     ASSERT_FALSE(step.terminated) << "step " << k;
     ASSERT_EQ(step.truncated, k == 500) << "step " << k;
   }
 }
 
 TEST(TankModes, DepletionUnderExtendedTerminationTerminates) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::extended_termination, 0.2));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_termination, 0.2));
   env->reset(0);
   const double action[1] = {1.0};
-  envs::StepResult step;
+  core::StepResult step;
   int k = 0;
   for (; k < 500; ++k) {
     step = env->step(action);
@@ -44,10 +44,10 @@ TEST(TankModes, DepletionUnderExtendedTerminationTerminates) {
 }
 
 TEST(TankModes, InferenceModeGatesButDoesNotTerminate) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::inference, 0.2));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 0.2));
   env->reset(0);
   const double action[1] = {1.0};
-  envs::StepResult step;
+  core::StepResult step;
   bool depleted = false;
   for (int k = 0; k < 500; ++k) {
     step = env->step(action);
@@ -62,15 +62,15 @@ TEST(TankModes, InferenceModeGatesButDoesNotTerminate) {
 }
 
 TEST(TankModes, ExtendedStateAppendsTheNormalisedTankLevel) {
-  auto env = envs::make_env(pendulum_config(tank::TankMode::extended_state, 0.5));
+  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_state, 0.5));
   ASSERT_EQ(env->spec().observation_size, 4u);
-  const envs::ResetResult reset = env->reset(0);
+  const core::ResetResult reset = env->reset(0);
   ASSERT_EQ(reset.observation.size(), 4u);
   EXPECT_EQ(reset.observation[3], 1.0);
   const double action[1] = {1.0};
   bool saw_depletion = false;
   for (int k = 0; k < 200; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     ASSERT_EQ(step.observation.size(), 4u);
     ASSERT_DOUBLE_EQ(step.observation[3], step.info.tank_level_j / 0.5);
     ASSERT_FALSE(step.terminated);
@@ -83,7 +83,7 @@ TEST(TankModes, ExtendedStateAppendsTheNormalisedTankLevel) {
 }
 
 // An environment whose rewards can be negative, to check the Sec. IV guard.
-class NegativeRewardEnv final : public envs::Env {
+class NegativeRewardEnv final : public core::Env {
  public:
   NegativeRewardEnv() {
     spec_.name = "negative";
@@ -92,12 +92,12 @@ class NegativeRewardEnv final : public envs::Env {
     spec_.reward_min = -1.0;
     spec_.max_episode_steps = 10;
   }
-  const envs::EnvSpec& spec() const override { return spec_; }
-  envs::ResetResult reset(std::optional<std::uint64_t>) override { return {}; }
-  envs::StepResult step(std::span<const double>) override { return {}; }
+  const core::EnvSpec& spec() const override { return spec_; }
+  core::ResetResult reset(std::optional<std::uint64_t>) override { return {}; }
+  core::StepResult step(std::span<const double>) override { return {}; }
 
  private:
-  envs::EnvSpec spec_;
+  core::EnvSpec spec_;
 };
 
 TEST(TankModes, ExtendedTerminationRefusesNegativeRewardsCitingThePaper) {
@@ -113,10 +113,10 @@ TEST(TankModes, ExtendedTerminationRefusesNegativeRewardsCitingThePaper) {
 }
 
 TEST(Registry, UnknownEnvironmentListsTheKnownOnes) {
-  envs::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
+  stack::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
   config.name = "cartpole";
   try {
-    envs::make_env(config);
+    stack::make_env(config);
     FAIL();
   } catch (const UserError& error) {
     const std::string message = error.what();
@@ -135,11 +135,11 @@ TEST(Registry, TankModesParseAndUnknownModeIsRefusedListingTheModes) {
 }
 
 TEST(Registry, BadTankConfigAndUnknownForceBodyAreUserErrors) {
-  envs::EnvConfig config = pendulum_config(tank::TankMode::inference, -1.0);
-  EXPECT_THROW(envs::make_env(config), UserError);
+  stack::EnvConfig config = pendulum_config(tank::TankMode::inference, -1.0);
+  EXPECT_THROW(stack::make_env(config), UserError);
   config = pendulum_config(tank::TankMode::inference, 1.0);
   config.force_field = wrappers::parse_force_field("handle:0,0,1");
-  EXPECT_THROW(envs::make_env(config), UserError);
+  EXPECT_THROW(stack::make_env(config), UserError);
 }
 
 TEST(ForceField, ParsesBodyForceAndStartStep) {
@@ -160,13 +160,13 @@ TEST(ForceField, MalformedSpecificationsAreUserErrors) {
 }
 
 TEST(ForceField, SwitchesOnAtTheGivenStepAndInjectsWork) {
-  envs::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
+  stack::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
   config.force_field = wrappers::parse_force_field("rod:0,5,0@10");
-  auto env = envs::make_env(config);
+  auto env = stack::make_env(config);
   env->reset(0);
   const double action[1] = {0.0};
   for (int k = 0; k < 30; ++k) {
-    const envs::StepResult step = env->step(action);
+    const core::StepResult step = env->step(action);
     if (k < 10) {
       ASSERT_EQ(step.info.port_work_j, 0.0) << "step " << k;
     } else {

@@ -4,13 +4,13 @@
 #include <memory>
 #include <vector>
 
-#include "envs/registry.hpp"
-#include "rl/policy.hpp"
+#include "stack/registry.hpp"
+#include "core/policy.hpp"
 
 namespace etank::testing_support {
 
-inline envs::EnvConfig pendulum_config(tank::TankMode mode, double initial_energy_j) {
-  envs::EnvConfig config;
+inline stack::EnvConfig pendulum_config(tank::TankMode mode, double initial_energy_j) {
+  stack::EnvConfig config;
   config.name = "pendulum";
   config.tank_mode = mode;
   config.tank.initial_energy_j = initial_energy_j;
@@ -18,7 +18,7 @@ inline envs::EnvConfig pendulum_config(tank::TankMode mode, double initial_energ
 }
 
 // Applies a = sign(β̇) at full torque: pushes along the motion, pumping energy into the pendulum.
-class EnergyPumpingPolicy final : public rl::Policy {
+class EnergyPumpingPolicy final : public core::Policy {
  public:
   std::size_t action_size() const override { return 1; }
   void act(std::span<const double> observation, std::span<double> action) override {

@@ -9,11 +9,11 @@
 #include <span>
 #include <vector>
 
-#include "rl/policy.hpp"
+#include "core/policy.hpp"
 
-namespace etank::rl {
+namespace etank::policies {
 
-class ZeroPolicy final : public Policy {
+class ZeroPolicy final : public core::Policy {
  public:
   explicit ZeroPolicy(std::size_t action_size) : action_size_(action_size) {}
   std::size_t action_size() const override { return action_size_; }
@@ -23,7 +23,7 @@ class ZeroPolicy final : public Policy {
   std::size_t action_size_;
 };
 
-class RandomPolicy final : public Policy {
+class RandomPolicy final : public core::Policy {
  public:
   RandomPolicy(std::size_t action_size, std::uint64_t seed) : action_size_(action_size), rng_(seed) {}
   std::size_t action_size() const override { return action_size_; }
@@ -35,7 +35,7 @@ class RandomPolicy final : public Policy {
   std::mt19937_64 rng_;
 };
 
-class ConstantPolicy final : public Policy {
+class ConstantPolicy final : public core::Policy {
  public:
   explicit ConstantPolicy(std::vector<double> action) : action_(std::move(action)) {}
   std::size_t action_size() const override { return action_.size(); }
@@ -45,7 +45,7 @@ class ConstantPolicy final : public Policy {
   std::vector<double> action_;
 };
 
-class SinePolicy final : public Policy {
+class SinePolicy final : public core::Policy {
  public:
   SinePolicy(std::size_t action_size, double amplitude, double frequency_hz, double control_dt_s)
       : action_size_(action_size),
@@ -64,4 +64,4 @@ class SinePolicy final : public Policy {
   long long step_ = 0;
 };
 
-}  // namespace etank::rl
+}  // namespace etank::policies

@@ -1,11 +1,11 @@
-#include "rl/scripted_policies.hpp"
+#include "policies/scripted_policies.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace etank::rl {
+namespace etank::policies {
 
 void ZeroPolicy::act(std::span<const double> observation, std::span<double> action) {
   (void)observation;
@@ -40,4 +40,4 @@ void SinePolicy::act(std::span<const double> observation, std::span<double> acti
   ++step_;
 }
 
-}  // namespace etank::rl
+}  // namespace etank::policies

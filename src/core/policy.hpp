@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-namespace etank::rl {
+namespace etank::core {
 
 class Policy {
  public:
@@ -17,4 +17,4 @@ class Policy {
   virtual void act(std::span<const double> observation, std::span<double> action) = 0;
 };
 
-}  // namespace etank::rl
+}  // namespace etank::core

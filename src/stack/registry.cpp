@@ -1,47 +1,18 @@
-#include "envs/registry.hpp"
+#include "stack/registry.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include <array>
-#include <functional>
 #include <stdexcept>
 
-#include "envs/door.hpp"
-#include "envs/pendulum.hpp"
+#include "envs/tasks.hpp"
 #include "io/error.hpp"
 #include "wrappers/extended_state.hpp"
 #include "wrappers/extended_termination.hpp"
 #include "wrappers/time_limit.hpp"
 
-namespace etank::envs {
+namespace etank::stack {
 namespace {
-
-using TaskFactory =
-    std::function<std::unique_ptr<sim::MujocoEnv>(const std::filesystem::path&, const sim::PhysicsOptions&)>;
-
-struct RegisteredTask {
-  const char* name;
-  const char* default_asset;  // MJCF, relative to the assets directory
-  TaskFactory make;
-};
-
-// The one list of tasks. Add a task here: its name, its MJCF beside it in assets/, its factory.
-const std::vector<RegisteredTask>& registered_tasks() {
-  static const std::vector<RegisteredTask> tasks = {
-      {"pendulum", kPendulumAsset, make_pendulum},
-      {"door", kDoorAsset,
-       [](const std::filesystem::path& mjcf, const sim::PhysicsOptions& physics) { return make_door(mjcf, physics); }},
-  };
-  return tasks;
-}
-
-const RegisteredTask& find_task(const std::string& name) {
-  for (const RegisteredTask& task : registered_tasks()) {
-    if (name == task.name) return task;
-  }
-  throw UserError(fmt::format("unknown environment '{}' (known: {})", name, fmt::join(known_env_names(), ", ")));
-}
 
 tank::TankConfig validated(const tank::TankConfig& config) {
   try {
@@ -54,30 +25,23 @@ tank::TankConfig validated(const tank::TankConfig& config) {
 
 }  // namespace
 
-std::vector<std::string> known_env_names() {
-  std::vector<std::string> names;
-  for (const RegisteredTask& task : registered_tasks()) names.emplace_back(task.name);
-  return names;
-}
+std::vector<std::string> known_env_names() { return envs::task_names(); }
 
-std::unique_ptr<Env> make_env(const EnvConfig& config) {
-  const RegisteredTask& task = find_task(config.name);
+std::unique_ptr<core::Env> make_env(const EnvConfig& config) {
   sim::PhysicsOptions physics;
   physics.tank = validated(config.tank);
   physics.gate_enabled = tank::gates_torque(config.tank_mode);
   physics.passivity_tolerance_j = config.passivity_tolerance_j;
-  const std::filesystem::path mjcf = sim::find_asset(config.model_file.value_or(task.default_asset));
 
-  std::unique_ptr<sim::MujocoEnv> task_env = task.make(mjcf, physics);
-  sim::MujocoEnv& physics_env = *task_env;
+  std::unique_ptr<sim::MujocoEnv> task_env = envs::make_task(config.name, physics, config.model_file);
   const int max_steps = config.max_episode_steps.value_or(task_env->spec().max_episode_steps);
   if (max_steps < 1) throw UserError(fmt::format("episode length {} steps: must be >= 1", max_steps));
-  std::unique_ptr<Env> env = std::move(task_env);
+  std::unique_ptr<core::Env> env = std::move(task_env);
   if (config.force_field) {
-    env = std::make_unique<wrappers::ForceField>(std::move(env), physics_env, *config.force_field);
+    env = std::make_unique<wrappers::ForceField>(std::move(env), *config.force_field);
   }
   if (config.periodic_force) {
-    env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), physics_env, *config.periodic_force);
+    env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), *config.periodic_force);
   }
   env = std::make_unique<wrappers::TimeLimit>(std::move(env), max_steps);
   if (config.tank_mode == tank::TankMode::extended_termination) {
@@ -107,4 +71,4 @@ EnvConfig env_config_of(const config::TrainConfig& c, int max_episode_steps) {
   return e;
 }
 
-}  // namespace etank::envs
+}  // namespace etank::stack

@@ -1,6 +1,8 @@
 #pragma once
-// Environments by name, with the tank mode and perturbations composed around the task as wrappers:
-//   task (MujocoEnv: tank, gate, monitor) → ForceField → TimeLimit → ExtendedTermination | ExtendedState
+// The one place environment stacks are composed: a task by name (envs/tasks.hpp) with the tank mode and the
+// perturbations around it as wrappers:
+//   task (MujocoEnv: tank, gate, monitor) → ForceField → PeriodicForceField → TimeLimit
+//     → ExtendedTermination | ExtendedState
 // Tank modes: tank/tank_mode.hpp (paper Sec. IV).
 #include <filesystem>
 #include <memory>
@@ -10,13 +12,13 @@
 #include <vector>
 
 #include "config/train_config.hpp"
-#include "envs/env.hpp"
+#include "core/env.hpp"
 #include "tank/energy_tank.hpp"
 #include "tank/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
 
-namespace etank::envs {
+namespace etank::stack {
 
 struct EnvConfig {
   std::string name = "pendulum";
@@ -32,7 +34,7 @@ struct EnvConfig {
 
 // Throws UserError for an unknown name (listing the known ones), a bad tank config, a missing or malformed
 // model, an unknown force-field body, or Extended Termination with negative rewards.
-std::unique_ptr<Env> make_env(const EnvConfig& config);
+std::unique_ptr<core::Env> make_env(const EnvConfig& config);
 
 std::vector<std::string> known_env_names();
 
@@ -40,4 +42,4 @@ std::vector<std::string> known_env_names();
 // Throws UserError naming the config key of a malformed force field.
 EnvConfig env_config_of(const config::TrainConfig& config, int max_episode_steps);
 
-}  // namespace etank::envs
+}  // namespace etank::stack

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace etank::envs {
+namespace etank::core {
 
 struct EnvSpec {
   std::string name;
@@ -67,6 +67,8 @@ class Env {
   virtual ResetResult reset(std::optional<std::uint64_t> seed = std::nullopt) = 0;
   // Throws std::invalid_argument for a wrong-sized or non-finite action (naming the component).
   virtual StepResult step(std::span<const double> action) = 0;
+  // The environment at the bottom of a stack of wrappers (Gymnasium's env.unwrapped): itself unless wrapped.
+  virtual Env& unwrapped() { return *this; }
 };
 
-}  // namespace etank::envs
+}  // namespace etank::core
