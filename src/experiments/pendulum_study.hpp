@@ -8,22 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "experiments/pendulum_profiles.hpp"
+
 namespace etank::experiments {
 
 // The agents a study can train: φ∞, φ_e0 (Extended Termination), and optionally φ_e0 with Extended State.
 inline constexpr const char* kAgentUnconstrained = "phi_inf";
 inline constexpr const char* kAgentExtendedTermination = "phi_e0";
 inline constexpr const char* kAgentExtendedState = "phi_e0_state";
-
-struct StudyProfile {
-  std::string name;                      // quick | paper | smoke
-  std::vector<std::string> overrides;    // `--set` overrides applied on top of the config file
-  int inference_episodes = 100;          // episodes for e* and for the inference curves (paper: 100)
-  std::string default_seeds;             // used when --seeds is not given
-};
-
-// Throws UserError for an unknown name, listing the known profiles.
-StudyProfile pendulum_profile(const std::string& name);
 
 struct PendulumStudyOptions {
   StudyProfile profile;
