@@ -1,9 +1,13 @@
 #include "io/output_dir.hpp"
 
+#include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <string>
 #include <system_error>
 
@@ -50,20 +54,28 @@ StagedOutputDir::~StagedOutputDir() {
   fs::remove_all(staging_, ignored);
 }
 
-void StagedOutputDir::commit() {
+void swap_directory_into_place(const fs::path& staging, const fs::path& destination, std::string_view what) {
   std::error_code error;
-  if (fs::exists(destination_, error)) {
-    if (directory_has_entries(destination_) && !overwrite_) {
-      throw UserError("output directory " + destination_.string() + " was filled by someone else meanwhile");
-    }
-    fs::remove_all(destination_, error);
-    if (error) throw UserError("cannot replace " + destination_.string() + ": " + error.message());
+  if (fs::exists(destination, error)) {
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, destination.c_str(), RENAME_EXCHANGE) != 0)
+      throw UserError(fmt::format("{} {}: cannot swap the new one in: {}", what, destination.string(),
+                                  std::strerror(errno)));
+    sync_directory(destination.parent_path());
+    fs::remove_all(staging, error);  // the old contents; a failure here leaves only a stale hidden directory
+    return;
+  }
+  fs::rename(staging, destination, error);
+  if (error) throw UserError(fmt::format("{} {}: cannot move the new one in: {}", what, destination.string(), error.message()));
+  sync_directory(destination.parent_path());
+}
+
+void StagedOutputDir::commit() {
+  if (directory_has_entries(destination_) && !overwrite_) {
+    throw UserError("output directory " + destination_.string() + " was filled by someone else meanwhile");
   }
   sync_directory(staging_);
-  fs::rename(staging_, destination_, error);
-  if (error) throw UserError("cannot move results into " + destination_.string() + ": " + error.message());
+  swap_directory_into_place(staging_, destination_, "output directory");
   committed_ = true;
-  sync_directory(destination_.parent_path());
 }
 
 }  // namespace etank::io

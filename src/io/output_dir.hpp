@@ -3,6 +3,7 @@
 // directory beside the destination; commit() renames it into place. An existing non-empty destination is
 // refused unless overwrite is set (then it is replaced only at commit, so a failed run loses nothing).
 #include <filesystem>
+#include <string_view>
 
 namespace etank::io {
 
@@ -24,6 +25,14 @@ class StagedOutputDir {
   bool overwrite_;
   bool committed_ = false;
 };
+
+// Puts the directory `staging` (already synced) at `destination` so that, at every instant, `destination` holds
+// either its old contents or the new ones — never nothing: an existing destination is exchanged with staging in one
+// rename (renameat2 RENAME_EXCHANGE) and the old contents, now at staging, removed afterwards; a missing one is
+// renamed into. Syncs the parent directory. Throws UserError naming `what` and the destination on failure (then
+// the destination is as it was).
+void swap_directory_into_place(const std::filesystem::path& staging, const std::filesystem::path& destination,
+                               std::string_view what);
 
 // True when path exists, is a directory and holds at least one entry.
 bool directory_has_entries(const std::filesystem::path& path);

@@ -7,9 +7,6 @@
 
 #include <fmt/format.h>
 
-#include <fcntl.h>
-#include <stdio.h>
-
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -20,6 +17,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
+#include "io/output_dir.hpp"
 
 namespace etank::rl {
 namespace fs = std::filesystem;
@@ -225,25 +223,6 @@ std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes
   }
 }
 
-// Swaps `staging` in as `destination`. With an old checkpoint there, renameat2(RENAME_EXCHANGE) swaps the
-// two directories in one step: two renames (old aside, new in) would leave no `destination` at all if the
-// process were killed between them, and --resume would find no checkpoint. The old one, now at `staging`,
-// is removed afterwards (a kill before that leaves a stale staging directory the next save clears).
-void swap_in(const fs::path& staging, const fs::path& destination) {
-  std::error_code error;
-  if (fs::exists(destination)) {
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, destination.c_str(), RENAME_EXCHANGE) != 0)
-      throw UserError(fmt::format("checkpoint {}: cannot swap the new one in: {}", destination.string(),
-                                  std::strerror(errno)));
-    io::sync_directory(destination.parent_path());
-    fs::remove_all(staging, error);
-    return;
-  }
-  fs::rename(staging, destination, error);
-  if (error) throw UserError(fmt::format("checkpoint {}: cannot move the new one in: {}", destination.string(), error.message()));
-  io::sync_directory(destination.parent_path());
-}
-
 }  // namespace
 
 void save_checkpoint(const fs::path& directory, const SacAgent& agent, const json& trainer_state,
@@ -273,7 +252,8 @@ void save_checkpoint(const fs::path& directory, const SacAgent& agent, const jso
     manifest["files"][name] = {{"bytes", bytes.size()}, {"fnv1a64", fmt::format("{:016x}", fnv1a64(bytes))}};
   }
   io::write_file_atomic(staging / "manifest.json", manifest.dump(1));
-  swap_in(staging, directory);
+  // Its atomic writes synced the staging directory; the swap never leaves --resume without a checkpoint.
+  io::swap_directory_into_place(staging, directory, "checkpoint");
 }
 
 bool checkpoint_has_buffer(const fs::path& directory) { return fs::exists(directory / "buffer.bin"); }

@@ -89,5 +89,34 @@ TEST_F(AtomicFileTest, StagedDirectoryAppearsOnlyAtCommit) {
   EXPECT_THROW(StagedOutputDir(destination, /*overwrite=*/false), UserError);  // full destination refused
 }
 
+TEST_F(AtomicFileTest, OverwritingReplacesTheOldResultsLeavingNothingElse) {
+  const fs::path destination = root_ / "results";
+  fs::create_directories(destination);
+  write_file_atomic(destination / "old.txt", "old");
+  StagedOutputDir staged(destination, /*overwrite=*/true);
+  write_file_atomic(staged.staging() / "new.txt", "new");
+  EXPECT_EQ(read(destination / "old.txt"), "old");  // until commit, the old results are there
+  staged.commit();
+  EXPECT_EQ(read(destination / "new.txt"), "new");
+  EXPECT_FALSE(fs::exists(destination / "old.txt"));
+  EXPECT_EQ(entries(root_), 1);
+}
+
+// A swap that cannot be made leaves the old directory whole: removing it first and then renaming (the
+// window the exchange closes) would lose it. Staging on another file system makes the rename fail (EXDEV).
+TEST_F(AtomicFileTest, AFailedSwapLeavesTheOldDirectoryWhole) {
+  const fs::path other_file_system = "/dev/shm";
+  if (!fs::is_directory(other_file_system)) GTEST_SKIP() << "no /dev/shm to stage on another file system";
+  const fs::path destination = root_ / "results";
+  fs::create_directories(destination);
+  write_file_atomic(destination / "kept.txt", "kept");
+  const fs::path staging = other_file_system / ("etank_io_swap_" + std::to_string(::getpid()));
+  fs::create_directories(staging);
+  write_file_atomic(staging / "new.txt", "new");
+  EXPECT_THROW(swap_directory_into_place(staging, destination, "results"), UserError);
+  EXPECT_EQ(read(destination / "kept.txt"), "kept");
+  fs::remove_all(staging);
+}
+
 }  // namespace
 }  // namespace etank::io
