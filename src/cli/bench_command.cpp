@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "runtime/platform.hpp"
 #include "tank/energy_tank.hpp"
 
 namespace etank::cli {
@@ -30,6 +31,8 @@ double tank_step_ns(int dofs, int iterations) {
 
 void add_bench_command(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Quick speed figures (see bench/ for the full suite)");
+  // Figures depend on the BLAS kernel and thread counts: every report starts with them.
+  bench->parse_complete_callback([] { fmt::print("{}\n", runtime::platform_summary_line()); });
   auto* tank_bench = bench->add_subcommand("tank", "ns per gate+update");
   tank_bench->callback([] {
     for (int dofs : {1, 7}) fmt::print("tank gate+update, {} DoF: {:.1f} ns\n", dofs, tank_step_ns(dofs, 5000000));
