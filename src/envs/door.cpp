@@ -16,11 +16,8 @@ namespace {
 
 using std::numbers::pi;
 
-constexpr std::array<const char*, 7> kArmJoints = {"joint1", "joint2", "joint3", "joint4",
-                                                   "joint5", "joint6", "joint7"};
+constexpr const auto& kArmJoints = kDoorArmJoints;
 constexpr std::array<const char*, 2> kFingerJoints = {"finger_left", "finger_right"};
-constexpr std::array<double, 7> kInitialJointsRad = {0.0, pi / 16.0, 0.0, -pi / 2.0 - pi / 3.0,
-                                                     0.0, pi - 0.2,  pi / 4.0};
 constexpr double kInitialJointNoiseRad = 0.02;
 constexpr double kFingerOpenM = 0.04;
 constexpr double kFingerHoldForceN = 20.0;  // outward, against the joint limit: the fixed "open" policy
@@ -106,8 +103,8 @@ class DoorEnv final : public sim::MujocoEnv {
     door_quat[0] = std::cos(yaw / 2.0);
     door_quat[1] = door_quat[2] = 0.0;
     door_quat[3] = std::sin(yaw / 2.0);
-    for (std::size_t i = 0; i < kInitialJointsRad.size(); ++i) {
-      data.qpos[ids_.arm_qpos[i]] = kInitialJointsRad[i] + joint_noise_rad(rng);
+    for (std::size_t i = 0; i < kDoorInitialJointsRad.size(); ++i) {
+      data.qpos[ids_.arm_qpos[i]] = kDoorInitialJointsRad[i] + joint_noise_rad(rng);
     }
     for (int finger : ids_.finger_qpos) data.qpos[finger] = kFingerOpenM;
   }

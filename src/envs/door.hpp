@@ -11,9 +11,11 @@
 //   reward:      1 on success (hinge > 0.3 rad), else 0.25 (1 − tanh(10 ‖handle − grip‖))
 //                + clip(0.25 |latch / (π/2)|, 0, 0.25): in [0, 1], so Extended Termination is admissible
 //   metrics:     hinge_angle_rad, latch_angle_rad, success (1 while the hinge exceeds 0.3 rad, else 0)
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include "sim/mujoco_env.hpp"
 
@@ -21,6 +23,12 @@ namespace etank::envs {
 
 inline constexpr const char* kDoorAsset = "door/door.xml";
 inline constexpr double kDoorSuccessHingeRad = 0.3;
+// The Panda's arm joints (their actuators share the names) and its initial posture q₀ (robosuite's).
+inline constexpr std::array<const char*, 7> kDoorArmJoints = {"joint1", "joint2", "joint3", "joint4",
+                                                              "joint5", "joint6", "joint7"};
+inline constexpr std::array<double, 7> kDoorInitialJointsRad = {
+    0.0, std::numbers::pi / 16.0, 0.0, -std::numbers::pi / 2.0 - std::numbers::pi / 3.0,
+    0.0, std::numbers::pi - 0.2,  std::numbers::pi / 4.0};
 
 // Index ranges of the Door observation (all positions in the world frame [m], angles [rad]).
 struct DoorObservation {

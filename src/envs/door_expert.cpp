@@ -12,11 +12,8 @@ namespace {
 
 using O = DoorObservation;
 
-constexpr std::array<const char*, 7> kArmJoints = {"joint1", "joint2", "joint3", "joint4",
-                                                   "joint5", "joint6", "joint7"};
-constexpr std::array<double, 7> kRestPostureRad = {0.0, std::numbers::pi / 16.0, 0.0,
-                                                   -std::numbers::pi / 2.0 - std::numbers::pi / 3.0,
-                                                   0.0, std::numbers::pi - 0.2, std::numbers::pi / 4.0};
+constexpr const auto& kArmJoints = kDoorArmJoints;
+constexpr const auto& kRestPostureRad = kDoorInitialJointsRad;  // the expert's posture target is the start pose
 constexpr int kJoint6 = 5;  // its range [-0.0175, 3.7525] rad crosses ±π: sin/cos alone are ambiguous
 
 // Waypoint geometry [m] relative to the lever's grip point, and tolerances.

@@ -9,13 +9,13 @@ add_library(etank_experiments
   plot.cpp)
 target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
-# Rollouts and policies by name (issue 3) need the simulator.
+# Rollouts, policies by name and the Door study (Fig. 5) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)
-  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)  # Fig. 5 (issue 6)
+  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)
   target_link_libraries(etank_experiments PUBLIC etank_stack etank_policies)
 endif()
-# Trained SAC runs and TorchScript modules as policies (issue 4).
+# Trained SAC runs and TorchScript modules as policies.
 if(TARGET etank_rl)
   target_link_libraries(etank_experiments PUBLIC etank_rl)
   target_compile_definitions(etank_experiments PRIVATE ETANK_HAVE_RL)

@@ -94,8 +94,6 @@ std::unique_ptr<core::Policy> make_policy(std::string_view spec, const core::Env
   if (kind == "torchscript" && has_args) return rl::load_torchscript_policy(std::string(args), env);
   if (rl::is_run_or_checkpoint(std::filesystem::path(spec))) return rl::load_run_policy(std::string(spec), env, seed);
 #endif
-  // More policy kinds go here, each one branch: "runs/<dir>" (trained SAC run, issue 4),
-  // "torchscript:<file>" (issue 4), "scripted:door" (issue 6).
   if (spec == "scripted:door") return make_door_expert(env);
   throw UserError(fmt::format("unknown policy '{}' (known: {})", spec, kKnownPolicies));
 }
