@@ -6,6 +6,7 @@ add_library(etank_experiments
   pendulum_report.cpp
   pendulum_study.cpp
   pendulum_profiles.cpp
+  pendulum_claims.cpp
   plot.cpp)
 target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)

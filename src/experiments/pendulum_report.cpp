@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/pendulum_claims.hpp"
 #include "experiments/plot.hpp"
 #include "io/atomic_file.hpp"
 #include "runtime/platform.hpp"
@@ -35,6 +36,7 @@ double read_recommended_initial_energy(const fs::path& task_energy_dir) {
 namespace {
 
 constexpr int kFinalWindowSteps = 50;
+constexpr int kPaperEpisodeSteps = 2500;  // the return level R1 quotes ("almost 2500")
 
 std::vector<double> column(const io::CsvTable& table, const std::string& name, const std::string& where) {
   const std::size_t index = table.column(name);
@@ -51,16 +53,32 @@ std::vector<double> column(const io::CsvTable& table, const std::string& name, c
 }
 
 struct TrainingCurves {
-  std::vector<double> epoch, epoch_return, episode_return, energy_j, depletions;
+  std::vector<double> epoch, epoch_return, episode_return, epoch_energy_j, episode_energy_j, depletions, eval_return;
 };
 
 TrainingCurves read_progress(const fs::path& run) {
   const std::string path = (run / "progress.csv").string();
   const auto table = io::read_csv(path);
   if (table.rows.empty()) throw UserError(path + " has no epoch");
-  return {column(table, "epoch", path), column(table, "epoch_return", path),
+  return {column(table, "epoch", path),          column(table, "epoch_return", path),
           column(table, "mean_episode_return", path), column(table, "epoch_energy_spent", path),
-          column(table, "depletions", path)};
+          column(table, "mean_episode_energy", path), column(table, "depletions", path),
+          column(table, "eval_return", path)};
+}
+
+// The BLAS kernels a training run ran on (one per session: a run may be resumed on another machine).
+std::vector<std::string> training_kernels(const fs::path& run) {
+  std::vector<std::string> kernels;
+  std::ifstream in(run / "metadata.json");
+  if (!in) return kernels;
+  try {
+    const json metadata = json::parse(in);
+    for (const auto& session : metadata.at("sessions"))
+      kernels.push_back(session.at("platform").at("blas").value("openblas_core", "not OpenBLAS"));
+  } catch (const json::exception&) {
+    throw UserError((run / "metadata.json").string() + " is not an etank run metadata file");
+  }
+  return kernels;
 }
 
 // Per-step curves of one evaluation, averaged over its episodes, plus per-episode statistics.
@@ -147,14 +165,17 @@ void plot_figures(const PendulumStudyOptions& o, const std::map<std::string, Age
     bool training;
   };
   const std::vector<Figure> specs = {
-      {"fig6a_training_return.png", "Return per epoch (training)", "epoch", "return per epoch", false,
+      {"fig6a_training_return.png", "Return per epoch (one 2500-step training episode unless the tank ends it)",
+       "epoch", "return per epoch", false,
        [](const AgentRuns& r, std::size_t s) { return r.training[s].epoch_return; }, true},
-      {"fig6b_training_energy.png", "Energy spent per epoch (training)", "epoch", "energy [J]", true,
-       [](const AgentRuns& r, std::size_t s) { return r.training[s].energy_j; }, true},
-      {"fig6c_inference_position_error.png", "Position error d_k = 1 − sin β_k (inference)", "step", "d_k", false,
-       [](const AgentRuns& r, std::size_t s) { return r.inference[s].position_error; }, false},
-      {"fig6d_inference_energy.png", "Energy spent ê_k (inference)", "step", "ê_k [J]", false,
+      {"fig6b_training_energy.png", "Energy spent per training episode (ê at the episode's end)", "epoch",
+       "ê_N [J]", true, [](const AgentRuns& r, std::size_t s) { return r.training[s].episode_energy_j; }, true},
+      {"fig6c_inference_position_error.png", "Position error d_k = 1 − sin β_k (inference)", "step (20 ms)", "d_k",
+       false, [](const AgentRuns& r, std::size_t s) { return r.inference[s].position_error; }, false},
+      {"fig6d_inference_energy.png", "Energy spent ê_k (inference)", "step (20 ms)", "ê_k [J]", false,
        [](const AgentRuns& r, std::size_t s) { return r.inference[s].energy_spent_j; }, false},
+      {"training_epoch_energy.png", "Energy spent per epoch (training)", "epoch", "energy [J]", true,
+       [](const AgentRuns& r, std::size_t s) { return r.training[s].epoch_energy_j; }, true},
       {"training_episode_return.png", "Mean episode return per epoch (training)", "epoch", "return per episode",
        false, [](const AgentRuns& r, std::size_t s) { return r.training[s].episode_return; }, true},
   };
@@ -162,6 +183,7 @@ void plot_figures(const PendulumStudyOptions& o, const std::map<std::string, Age
     PlotSpec plot{figure.title + fmt::format(" — {} profile, {} seed(s), band: min–max over seeds", o.profile.name,
                                              o.seeds.size()),
                   figure.x_label, figure.y_label, figure.log_y, {}};
+    plot.integer_x = true;
     for (const auto& agent : o.agents) {
       const AgentRuns& r = runs.at(agent);
       std::vector<std::vector<double>> curves;
@@ -176,67 +198,94 @@ void plot_figures(const PendulumStudyOptions& o, const std::map<std::string, Age
     }
     render_band_plot(plot, figures / figure.file);
   }
+  // Fig. 6a seed by seed: the band hides how differently seeds converge.
+  PlotSpec per_seed{fmt::format("Return per epoch, every seed — {} profile", o.profile.name), "epoch", "return per epoch",
+                    false, {}};
+  per_seed.integer_x = true;
+  for (const auto& agent : o.agents) {
+    const AgentRuns& r = runs.at(agent);
+    for (std::size_t s = 0; s < o.seeds.size(); ++s) {
+      const auto& t = r.training[s];
+      per_seed.series.push_back({fmt::format("{} seed {}", agent_label(agent), o.seeds[s]), t.epoch, t.epoch_return,
+                                 t.epoch_return, t.epoch_return});
+    }
+  }
+  render_band_plot(per_seed, figures / "fig6a_training_return_per_seed.png");
+}
+
+// The mean of the last tenth of a curve (at least its last point): a converged value, not one noisy epoch.
+double final_mean(const std::vector<double>& curve) {
+  const std::size_t window = std::max<std::size_t>(1, curve.size() / 10);
+  return mean(std::vector<double>(curve.end() - static_cast<std::ptrdiff_t>(window), curve.end()));
+}
+
+double finite_max(const std::vector<double>& values) {
+  double best = NAN;
+  for (double v : values)
+    if (std::isfinite(v)) best = std::isnan(best) ? v : std::max(best, v);
+  return best;
 }
 
 AgentSummary summarize(const AgentRuns& r) {
   AgentSummary s;
-  std::vector<double> final_return, final_episode, energy, depletions, error, tv_tau, tv_d;
+  AgentFigures& f = s.figures;
   for (const auto& t : r.training) {
-    final_return.push_back(t.epoch_return.back());
-    final_episode.push_back(t.episode_return.back());
+    f.final_return.push_back(final_mean(t.epoch_return));
+    f.peak_episode_energy_j.push_back(finite_max(t.episode_energy_j));
     double total = 0.0, count = 0.0;
-    for (double e : t.energy_j) total += e;
+    for (double e : t.epoch_energy_j) total += e;
     for (double d : t.depletions) count += d;
-    energy.push_back(total);
-    depletions.push_back(count);
+    f.training_energy_j.push_back(total);
+    s.training_depletions.push_back(count);
+    s.best_eval_return.push_back(finite_max(t.eval_return));
   }
   for (const auto& i : r.inference) {
-    s.task_energy_j.push_back(i.task_energy_j);
-    error.push_back(i.final_position_error);
-    tv_tau.push_back(i.torque_variation_nm);
-    tv_d.push_back(i.error_variation);
+    f.task_energy_j.push_back(i.task_energy_j);
+    f.final_position_error.push_back(i.final_position_error);
+    f.torque_total_variation_nm.push_back(i.torque_variation_nm);
+    s.position_error_total_variation.push_back(i.error_variation);
   }
-  s.final_epoch_return = mean(final_return);
-  s.final_episode_return = mean(final_episode);
-  s.training_energy_j = mean(energy);
-  s.training_depletions = mean(depletions);
-  s.final_position_error = mean(error);
-  s.torque_total_variation_nm = mean(tv_tau);
-  s.position_error_total_variation = mean(tv_d);
   return s;
 }
 
 json to_json(const AgentSummary& s) {
-  return {{"final_epoch_return", s.final_epoch_return},
-          {"final_episode_return", s.final_episode_return},
-          {"training_energy_j", s.training_energy_j},
-          {"training_depletions", s.training_depletions},
-          {"task_energy_j_per_seed", s.task_energy_j},
-          {"final_position_error", s.final_position_error},
-          {"torque_total_variation_nm", s.torque_total_variation_nm},
-          {"position_error_total_variation", s.position_error_total_variation}};
+  const AgentFigures& f = s.figures;
+  return {{"final_return", mean(f.final_return)},
+          {"final_return_per_seed", f.final_return},
+          {"best_eval_return_per_seed", s.best_eval_return},
+          {"training_energy_j", mean(f.training_energy_j)},
+          {"training_energy_j_per_seed", f.training_energy_j},
+          {"peak_episode_energy_j_per_seed", f.peak_episode_energy_j},
+          {"training_depletions_per_seed", s.training_depletions},
+          {"task_energy_j", mean(f.task_energy_j)},
+          {"task_energy_j_per_seed", f.task_energy_j},
+          {"final_position_error", mean(f.final_position_error)},
+          {"final_position_error_per_seed", f.final_position_error},
+          {"torque_total_variation_nm", mean(f.torque_total_variation_nm)},
+          {"torque_total_variation_nm_per_seed", f.torque_total_variation_nm},
+          {"position_error_total_variation", mean(s.position_error_total_variation)}};
 }
 
 std::string markdown(const PendulumStudyOptions& o, const std::map<std::string, AgentSummary>& a,
-                     const json& claims) {
+                     const std::vector<Claim>& claims) {
   std::string md = fmt::format("# Pendulum study ({} profile, seeds {})\n\n", o.profile.name,
                                nlohmann::json(o.seeds).dump());
-  md += "| agent | final epoch return | final episode return | training energy [J] | training depletions | "
-        "e* mean [J] | final d | TV(τ) [N·m] | TV(d) |\n|---|---|---|---|---|---|---|---|---|\n";
+  md += "| agent | final return (last tenth) | best evaluation | training energy [J] | peak ê per training "
+        "episode [J] | training depletions | e* [J] | final d | TV(τ) [N·m] | TV(d) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& agent : o.agents) {
-    const auto& s = a.at(agent);
-    md += fmt::format("| {} | {:.1f} | {:.1f} | {:.2f} | {:.1f} | {:.3f} | {:.4f} | {:.2f} | {:.3f} |\n", agent,
-                      s.final_epoch_return, s.final_episode_return, s.training_energy_j, s.training_depletions,
-                      mean(s.task_energy_j), s.final_position_error, s.torque_total_variation_nm,
-                      s.position_error_total_variation);
+    const AgentSummary& s = a.at(agent);
+    const AgentFigures& f = s.figures;
+    md += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.1f} | {:.3f} | {:.4f} | {:.2f} | {:.3f} |\n", agent,
+                      mean(f.final_return), mean(s.best_eval_return), mean(f.training_energy_j),
+                      mean(f.peak_episode_energy_j), mean(s.training_depletions), mean(f.task_energy_j),
+                      mean(f.final_position_error), mean(f.torque_total_variation_nm),
+                      mean(s.position_error_total_variation));
   }
-  md += fmt::format(
-      "\n- return ratio φ_e0/φ∞ (final epoch): {:.3f}\n- training energy ratio φ∞/φ_e0: {:.2f}\n"
-      "- task energy ratio e*(φ_e0)/e*(φ∞) per seed: {}\n",
-      claims["return_ratio"].get<double>(), claims["training_energy_ratio"].get<double>(),
-      claims["task_energy_ratio_per_seed"].dump());
-  md += "\nFigures: figures/fig6a_training_return.png, fig6b_training_energy.png, "
-        "fig6c_inference_position_error.png, fig6d_inference_energy.png, training_episode_return.png\n";
+  md += "\n## The paper's claims\n\n" + claims_markdown(claims);
+  md += "\nFigures: figures/fig6a_training_return.png (per seed: fig6a_training_return_per_seed.png), "
+        "fig6b_training_energy.png, fig6c_inference_position_error.png, fig6d_inference_energy.png, "
+        "training_epoch_energy.png, training_episode_return.png\n";
   return md;
 }
 
@@ -257,21 +306,30 @@ std::map<std::string, AgentSummary> write_pendulum_report(const PendulumStudyOpt
     summaries[agent] = summarize(runs[agent]);
     agents[agent] = to_json(summaries[agent]);
   }
-  const auto& inf = summaries.at(kAgentUnconstrained);
-  const auto& e0 = summaries.at(kAgentExtendedTermination);
-  std::vector<double> task_ratio;
-  for (std::size_t s = 0; s < o.seeds.size(); ++s) task_ratio.push_back(e0.task_energy_j[s] / inf.task_energy_j[s]);
+  const AgentFigures& inf = summaries.at(kAgentUnconstrained).figures;
+  const AgentFigures& e0 = summaries.at(kAgentExtendedTermination).figures;
   std::vector<double> e0_used;
+  json kernels = json::object();
   for (auto seed : o.seeds) {
     e0_used.push_back(read_recommended_initial_energy(o.out_dir / "task_energy" / kAgentUnconstrained /
                                                       fmt::format("seed_{}", seed)));
+    for (const auto& agent : o.agents) {
+      const fs::path run = o.out_dir / "train" / agent / fmt::format("seed_{}", seed);
+      kernels[agent][fmt::format("seed_{}", seed)] = training_kernels(run);
+    }
   }
-  const json claims = {{"return_ratio", e0.final_epoch_return / inf.final_epoch_return},
-                       {"training_energy_ratio", inf.training_energy_j / e0.training_energy_j},
-                       {"task_energy_ratio_per_seed", task_ratio},
-                       {"training_e0_j_per_seed", e0_used}};
-  const json summary = {{"profile", o.profile.name}, {"seeds", o.seeds},         {"agents", agents},
-                       {"claims", claims},         {"platform", runtime::describe_platform()}};
+  const std::vector<Claim> claims = pendulum_claims(inf, e0, kPaperEpisodeSteps);
+  const json ratios = {{"final_return_e0_over_inf", mean(e0.final_return) / mean(inf.final_return)},
+                       {"training_energy_inf_over_e0", mean(inf.training_energy_j) / mean(e0.training_energy_j)},
+                       {"peak_episode_energy_inf_over_e0", mean(inf.peak_episode_energy_j) / mean(e0.peak_episode_energy_j)}};
+  const json summary = {{"profile", o.profile.name},
+                        {"seeds", o.seeds},
+                        {"agents", agents},
+                        {"claims", to_json(claims)},
+                        {"ratios", ratios},
+                        {"training_e0_j_per_seed", e0_used},
+                        {"training_blas_kernels", kernels},
+                        {"platform", runtime::describe_platform()}};
   io::write_file_atomic(o.out_dir / "summary.json", summary.dump(2) + "\n");
   io::write_file_atomic(o.out_dir / "summary.md", markdown(o, summaries, claims));
   return summaries;

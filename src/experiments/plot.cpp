@@ -69,8 +69,23 @@ std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, 
   std::string s = "set terminal pngcairo size 960,600 enhanced font 'DejaVu Sans,11'\n";
   s += "set output " + quoted(png.string()) + "\n";
   s += "set title " + quoted(spec.title) + "\nset xlabel " + quoted(spec.x_label) + "\nset ylabel " +
-       quoted(spec.y_label) + "\nset grid\nset key top left Left reverse samplen 2\n";
+       quoted(spec.y_label) + "\nset grid\n";
+  // The legend sits below the plot, where it cannot cover a curve.
+  s += "set key outside below center horizontal Left reverse samplen 2\n";
   if (spec.log_y) s += "set logscale y\n";
+  if (spec.integer_x) {
+    double x_min = 0.0, x_max = 0.0;
+    bool first = true;
+    for (const auto& series : spec.series) {
+      for (double x : series.x) {
+        x_min = first ? x : std::min(x_min, x);
+        x_max = first ? x : std::max(x_max, x);
+        first = false;
+      }
+    }
+    const double step = std::max(1.0, std::ceil((x_max - x_min) / 10.0));
+    s += fmt::format("set xtics {}\nset format x '%.0f'\n", step);
+  }
   s += "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
     const std::string colour = kColours[i % kColours.size()];
@@ -80,6 +95,10 @@ std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, 
                      file, colour);
     s += fmt::format("{} using 1:2 with lines lw 2 lc rgb '{}' title {}", file, colour,
                      quoted(spec.series[i].label));
+  }
+  for (std::size_t i = 0; i < spec.reference_lines.size(); ++i) {
+    const ReferenceLine& line = spec.reference_lines[i];
+    s += fmt::format(", \\\n     {} with lines dt 2 lw 1.5 lc rgb '#444444' title {}", line.y, quoted(line.label));
   }
   return s + "\n";
 }

@@ -15,12 +15,20 @@ struct BandSeries {
   std::vector<double> high;  // band upper edge
 };
 
+// A horizontal dashed line, e.g. a task energy e* or a reference agent's level.
+struct ReferenceLine {
+  std::string label;
+  double y = 0.0;
+};
+
 struct PlotSpec {
   std::string title;
   std::string x_label;
   std::string y_label;
   bool log_y = false;
   std::vector<BandSeries> series;
+  bool integer_x = false;  // x counts something (epochs, steps): whole-number ticks only
+  std::vector<ReferenceLine> reference_lines = {};
 };
 
 enum class Band { min_max, standard_deviation };

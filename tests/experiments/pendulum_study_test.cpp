@@ -53,9 +53,9 @@ testing_support::CommandResult* PendulumStudy::first_run_ = nullptr;
 
 void PendulumStudy::runs_every_stage_and_writes_every_artefact() {
   ASSERT_EQ(first_run_->exit_code, 0) << first_run_->output;
-  for (const char* figure : {"fig6a_training_return.png", "fig6b_training_energy.png",
-                             "fig6c_inference_position_error.png", "fig6d_inference_energy.png",
-                             "training_episode_return.png"}) {
+  for (const char* figure : {"fig6a_training_return.png", "fig6a_training_return_per_seed.png",
+                             "fig6b_training_energy.png", "fig6c_inference_position_error.png",
+                             "fig6d_inference_energy.png", "training_epoch_energy.png", "training_episode_return.png"}) {
     const fs::path png = *dir_ / "figures" / figure;
     ASSERT_TRUE(fs::exists(png)) << png;
     std::ifstream in(png, std::ios::binary);
@@ -78,26 +78,40 @@ void PendulumStudy::summary_agrees_with_the_csvs_behind_it() {
   const auto s = summary();
   for (const char* agent : {"phi_inf", "phi_e0"}) {
     double energy = 0.0, final_return = 0.0;
-    std::vector<double> task_energy;
+    std::vector<double> task_energy, peak;
     for (const char* seed : {"seed_0", "seed_1"}) {
       const fs::path train = *dir_ / "train" / agent / seed / "progress.csv";
       for (double e : numbers(train, "epoch_energy_spent")) energy += e / 2.0;
+      // Two epochs: the last tenth of training is the last epoch.
       final_return += numbers(train, "epoch_return").back() / 2.0;
+      const auto per_episode = numbers(train, "mean_episode_energy");
+      peak.push_back(*std::max_element(per_episode.begin(), per_episode.end()));
       const auto spent = numbers(*dir_ / "eval" / agent / seed / "episodes.csv", "energy_spent");
       task_energy.push_back(*std::max_element(spent.begin(), spent.end()));
     }
     const auto& a = s["agents"][agent];
     EXPECT_NEAR(a["training_energy_j"].get<double>(), energy, 1e-9 * (1 + energy)) << agent;
-    EXPECT_NEAR(a["final_epoch_return"].get<double>(), final_return, 1e-9 * (1 + final_return)) << agent;
+    EXPECT_NEAR(a["final_return"].get<double>(), final_return, 1e-9 * (1 + final_return)) << agent;
     for (int i = 0; i < 2; ++i) {
       EXPECT_NEAR(a["task_energy_j_per_seed"][i].get<double>(), task_energy[i], 1e-9 * (1 + task_energy[i]));
+      EXPECT_NEAR(a["peak_episode_energy_j_per_seed"][i].get<double>(), peak[i], 1e-9 * (1 + peak[i]));
     }
   }
-  const double ratio = s["claims"]["training_energy_ratio"].get<double>();
+  const double ratio = s["ratios"]["training_energy_inf_over_e0"].get<double>();
   EXPECT_NEAR(ratio, s["agents"]["phi_inf"]["training_energy_j"].get<double>() /
                          s["agents"]["phi_e0"]["training_energy_j"].get<double>(), 1e-12 * ratio);
+  // Each of the paper's four claims is stated with etank's figure, a criterion and a verdict.
+  for (const char* claim : {"R1", "R2", "R3", "R4"}) {
+    ASSERT_TRUE(s["claims"].contains(claim)) << claim;
+    EXPECT_TRUE(s["claims"][claim]["reproduced"].is_boolean()) << claim;
+    EXPECT_FALSE(s["claims"][claim]["etank"].get<std::string>().empty()) << claim;
+  }
+  // The BLAS kernel every training run ran on is recorded.
+  const auto& kernels = s.at("training_blas_kernels").at("phi_e0").at("seed_1");
+  ASSERT_EQ(kernels.size(), 1u);
+  EXPECT_FALSE(kernels.at(0).get<std::string>().empty());
   // φ_e0 trained with e0 = e*(φ∞) from the task-energy stage of its seed.
-  const auto e0 = s["claims"]["training_e0_j_per_seed"];
+  const auto e0 = s.at("training_e0_j_per_seed");
   const auto config = *dir_ / "train" / "phi_e0" / "seed_0" / "config.yaml";
   std::ifstream in(config);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
