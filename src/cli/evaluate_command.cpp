@@ -18,6 +18,7 @@
 #include "experiments/rollout_files.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
+#include "runtime/interrupt.hpp"
 #include "io/output_dir.hpp"
 
 namespace etank::cli {
@@ -84,6 +85,7 @@ void run_evaluate(const EvaluateOptions& o) {
   rollout.policy_name = o.policy;
   rollout.step_sink = steps_sink ? &*steps_sink : nullptr;
   rollout.on_episode_done = progress_reporter();
+  rollout.stop_requested = runtime::interrupt_requested;  // Ctrl-C: the staged output directory is discarded
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
 
   if (steps_file) {

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "io/error.hpp"
+#include "runtime/interrupt.hpp"
 #include "runtime/process.hpp"
 
 #ifndef ETANK_VERSION
@@ -17,6 +18,7 @@
 int main(int argc, char** argv) {
   try {
     etank::runtime::initialize_process();
+    etank::runtime::install_interrupt_handlers();
   } catch (const std::exception& error) {
     std::fprintf(stderr, "etank: internal error: %s\n", error.what());
     return 3;
@@ -47,6 +49,9 @@ int main(int argc, char** argv) {
     // CLI11's own report spans two lines (message + "Run with --help"); every etank error is one line.
     std::fprintf(stderr, "etank: error: %s (see --help)\n", error.what());
     return 2;
+  } catch (const etank::runtime::Interrupted& error) {
+    std::fprintf(stderr, "etank: %s\n", error.what());
+    return 128 + etank::runtime::interrupt_signal();
   } catch (const etank::UserError& error) {
     std::fprintf(stderr, "etank: error: %s\n", error.what());
     return 2;

@@ -15,6 +15,7 @@
 #include "runtime/platform.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
+#include "runtime/interrupt.hpp"
 #include "io/output_dir.hpp"
 #include "tank/task_energy.hpp"
 
@@ -48,6 +49,7 @@ void run_task_energy(TaskEnergyOptions o) {
 
   experiments::RolloutOptions rollout;
   rollout.episodes = o.episodes;
+  rollout.stop_requested = runtime::interrupt_requested;
   rollout.seed = o.seed;
   rollout.policy_name = o.policy;
   rollout.on_episode_done = [](const experiments::EpisodeRecord& e, int total) {

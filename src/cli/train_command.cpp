@@ -19,6 +19,7 @@
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
 #include "runtime/blas.hpp"
+#include "runtime/interrupt.hpp"
 #include "rl/run_files.hpp"
 #include "rl/trainer.hpp"
 
@@ -122,6 +123,7 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
     return stack::make_env(stack::env_config_of(config, max_episode_steps));
   };
   options.log = &std::cout;
+  options.stop_requested = runtime::interrupt_requested;
   options.progress_bar = ::isatty(::fileno(stdout)) != 0;
   const rl::TrainSummary summary = rl::train(config, options);
   if (summary.already_complete) {
@@ -129,6 +131,16 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
                "--set schedule.training_episodes=N)\n",
                run_dir.string(), summary.epochs_done, summary.epochs_total, run_dir.string());
     return;
+  }
+  if (summary.interrupted) {
+    const std::string kept =
+        summary.last_checkpoint_epoch > 0
+            ? fmt::format("the last checkpoint ({}, epoch {}) is kept", (run_dir / "checkpoints" / "latest").string(),
+                          summary.last_checkpoint_epoch)
+            : std::string("no checkpoint had been written yet, so resuming starts the run over");
+    throw runtime::Interrupted(fmt::format("in epoch {} of {} ({} env steps); {}; resume with: etank train --resume {}",
+                                           summary.epochs_done + 1, summary.epochs_total, summary.env_steps, kept,
+                                           run_dir.string()));
   }
   fmt::print("trained {} of {} epochs ({} env steps, {} gradient steps) into {}\n", summary.epochs_done,
              summary.epochs_total, summary.env_steps, summary.grad_steps, run_dir.string());

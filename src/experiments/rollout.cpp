@@ -9,6 +9,7 @@
 
 #include "io/error.hpp"
 #include "io/seeds.hpp"
+#include "runtime/interrupt.hpp"
 
 namespace etank::experiments {
 namespace {
@@ -117,6 +118,8 @@ RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOpt
     check_env_outputs(observation, 0.0, spec.name, episode, -1);
     bool done = false;
     while (!done) {
+      if (options.stop_requested && options.stop_requested())
+        throw runtime::Interrupted(fmt::format("at episode {}, step {}", episode + 1, books.steps() + 1));
       policy.act(observation, action);
       check_action(action, options, episode, books.steps());
       const core::StepResult step = env.step(action);

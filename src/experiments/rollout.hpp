@@ -58,6 +58,8 @@ struct RolloutOptions {
   StepSink* step_sink = nullptr;       // optional, not owned
   // Optional: called after each episode with its record and the episode total.
   std::function<void(const EpisodeRecord& record, int episodes_total)> on_episode_done;
+  // Optional: polled before every step; when it returns true the rollout throws runtime::Interrupted.
+  std::function<bool()> stop_requested;
 };
 
 struct RolloutResult {
@@ -67,7 +69,7 @@ struct RolloutResult {
 
 // Throws UserError when the policy's action size does not match the environment, or when the policy
 // produces a non-finite action, or the environment a non-finite observation or reward (naming the episode,
-// step and component).
+// step and component); runtime::Interrupted when options.stop_requested says so.
 RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOptions& options);
 
 struct RolloutSummary {

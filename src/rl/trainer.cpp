@@ -88,7 +88,12 @@ class Training {
  public:
   Training(const config::TrainConfig& config, const TrainOptions& options);
 
-  bool finished() const { return state_.epoch >= config_.schedule.training_episodes; }
+  bool finished() const { return state_.epoch >= config_.schedule.training_episodes || interrupted_; }
+  // Asks the stop callback; once it said yes the run stays stopped (no update, no epoch end after it).
+  bool stopping() {
+    if (!interrupted_ && options_.stop_requested && options_.stop_requested()) interrupted_ = true;
+    return interrupted_;
+  }
   bool already_complete() const { return already_complete_; }
   void start();             // writes config.yaml, progress.csv and the session record
   void collect_rollout();   // train_freq env steps; interleaved updates among them
@@ -123,6 +128,8 @@ class Training {
   DivergenceGuard guard_;
   std::vector<std::string> progress_rows_;
   bool already_complete_ = false;
+  bool interrupted_ = false;
+  int last_checkpoint_epoch_ = 0;
 
   std::uniform_real_distribution<double> uniform_action_{-1.0, 1.0};
   std::normal_distribution<double> action_noise_;
@@ -164,6 +171,7 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
     }
     progress_rows_ = read_progress_rows(options.run_dir, state_.epoch);
     guard_.checkpoint_written(state_.epoch);
+    last_checkpoint_epoch_ = state_.epoch;
     already_complete_ = finished();
   }
   if (config.evaluation.every_episodes > 0) eval_env_ = options.make_env(config.evaluation.episode_steps);
@@ -183,11 +191,13 @@ double Training::learning_rate(double initial) const {
 }
 
 void Training::collect_rollout() {
+  if (stopping()) return;
   if (config_.exploration.sde_resample == config::SdeResample::rollout) {
     agent_.reset_exploration(state_.explore_rng);  // SB3 resets gSDE's noise at every rollout start
     summary_.exploration_resets += 1;
   }
   for (int k = 0; k < schedule_.train_freq; ++k) {
+    if (stopping()) return;
     collect_step(k);
     if (schedule_.update_order != config::UpdateOrder::interleaved) continue;
     // This step's share of the rollout's gradient steps: floor((k+1)·G/F) − floor(k·G/F).
@@ -198,7 +208,7 @@ void Training::collect_rollout() {
 }
 
 void Training::train_after_rollout() {
-  if (schedule_.update_order != config::UpdateOrder::after_rollout) return;
+  if (interrupted_ || schedule_.update_order != config::UpdateOrder::after_rollout) return;
   // SB3 trains after a rollout once more than learning_starts steps have been collected.
   if (state_.env_steps <= schedule_.learning_starts) return;
   for (int u = 0; u < schedule_.gradient_steps && may_update(); ++u) update_once();
@@ -386,6 +396,7 @@ void Training::save_checkpoints(bool improved) {
     save_checkpoint(checkpoints / "latest", agent_, to_json(state_), config_.run.buffer_checkpoint ? &buffer_ : nullptr);
     if (!policy_is_best) export_deterministic_actor(agent_, options_.run_dir / kPolicyFile);
     guard_.checkpoint_written(state_.epoch);
+    last_checkpoint_epoch_ = state_.epoch;
   }
   if (improved) {
     save_checkpoint(checkpoints / "best", agent_, to_json(state_), nullptr);
@@ -396,6 +407,8 @@ void Training::save_checkpoints(bool improved) {
 TrainSummary Training::summary() const {
   TrainSummary s = summary_;
   s.already_complete = already_complete_;
+  s.interrupted = interrupted_;
+  s.last_checkpoint_epoch = last_checkpoint_epoch_;
   s.epochs_done = state_.epoch;
   s.epochs_total = schedule_.training_episodes;
   s.env_steps = state_.env_steps;
@@ -413,7 +426,7 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
   while (!run.finished()) {
     run.collect_rollout();
     run.train_after_rollout();
-    if (run.at_epoch_end()) run.end_epoch();
+    if (!run.finished() && run.at_epoch_end()) run.end_epoch();
   }
   return run.summary();
 }

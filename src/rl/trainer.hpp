@@ -31,11 +31,16 @@ struct TrainOptions {
   // UserError if an environment does not keep to it.
   std::function<std::unique_ptr<core::Env>(int max_episode_steps)> make_env;
   std::ostream* log = nullptr;  // progress lines (nullptr: silent)
+  // Polled at every env step; when it returns true training stops there (the epoch in progress is dropped, the
+  // last checkpoint stays) and train() returns with `interrupted` set.
+  std::function<bool()> stop_requested;
   bool progress_bar = false;    // redraw one line (terminal) instead of one line per epoch
 };
 
 struct TrainSummary {
   bool already_complete = false;       // the resumed run had done all its epochs: nothing was changed
+  bool interrupted = false;            // stopped by TrainOptions::stop_requested
+  int last_checkpoint_epoch = 0;       // the epoch of checkpoints/latest when train() returned
   int epochs_done = 0;                 // total, including epochs before a resume
   int epochs_total = 0;
   std::int64_t env_steps = 0;

@@ -200,5 +200,57 @@ TEST(CrashResume, KilledTrainingResumesToACompleteConsistentRun) {
   if (!HasFailure()) fs::remove_all(ws);
 }
 
+// Ctrl-C is a request, not a kill: training stops at the next step with its last checkpoint kept and says how to
+// resume; the resumed run then completes.
+TEST(Interrupt, CtrlCDuringTrainingKeepsTheLastCheckpointAndSaysHowToResume) {
+  const fs::path ws = fresh_directory("interrupt_train");
+  write_text(ws / "c.yaml", tiny_config_yaml());
+  const fs::path run = ws / "run", log = ws / "train.log";
+  const pid_t pid = spawn_etank({"train", "--config", (ws / "c.yaml").string(), "--out", run.string()}, log);
+  ASSERT_GT(pid, 0);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (progress_rows(run) < 1 && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(5ms);
+  ASSERT_GE(progress_rows(run), 1) << read_text(log);
+  ::kill(pid, SIGINT);
+  const int status = wait_for(pid, std::chrono::minutes(2));
+  ASSERT_NE(status, -1) << "training did not stop after SIGINT: " << read_text(log);
+  ASSERT_TRUE(WIFEXITED(status)) << read_text(log);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  const std::string output = read_text(log);
+  EXPECT_NE(output.find("etank: interrupted in epoch"), std::string::npos) << output;
+  EXPECT_NE(output.find("resume with: etank train --resume " + run.string()), std::string::npos) << output;
+  const auto env = stack::make_env(stack::EnvConfig{});
+  check_run_directory(run, env->spec());
+  const pid_t resumed = spawn_etank({"train", "--resume", run.string()}, log);
+  ASSERT_GT(resumed, 0);
+  const int resumed_status = wait_for(resumed, std::chrono::minutes(10));
+  ASSERT_TRUE(resumed_status != -1 && WIFEXITED(resumed_status) && WEXITSTATUS(resumed_status) == 0) << read_text(log);
+  EXPECT_EQ(check_progress(run / "progress.csv"), kEpochs);
+  if (!HasFailure()) fs::remove_all(ws);
+}
+
+TEST(Interrupt, CtrlCDuringEvaluateLeavesNoPartialDirectory) {
+  const fs::path ws = fresh_directory("interrupt_evaluate");
+  const fs::path out = ws / "eval", log = ws / "evaluate.log";
+  const pid_t pid = spawn_etank({"evaluate", "--env", "pendulum", "--policy", "random", "--episodes", "100000",
+                                 "--out", out.string()},
+                                log);
+  ASSERT_GT(pid, 0);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (read_text(log).find("episode 2/") == std::string::npos && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(5ms);
+  ::kill(pid, SIGINT);
+  const int status = wait_for(pid, std::chrono::minutes(1));
+  ASSERT_NE(status, -1) << "evaluate did not stop after SIGINT";
+  ASSERT_TRUE(WIFEXITED(status)) << read_text(log);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  EXPECT_NE(read_text(log).find("etank: interrupted at episode"), std::string::npos) << read_text(log);
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& entry : fs::directory_iterator(ws)) {
+    EXPECT_EQ(entry.path().filename().string().find(".eval.partial"), std::string::npos) << entry.path();
+  }
+  if (!HasFailure()) fs::remove_all(ws);
+}
+
 }  // namespace
 }  // namespace etank::testing_support
