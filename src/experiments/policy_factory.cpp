@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <system_error>
 #include <vector>
 
@@ -12,8 +13,6 @@
 #include "io/error.hpp"
 #include "policies/scripted_policies.hpp"
 #ifdef ETANK_HAVE_RL
-#include <filesystem>
-
 #include "rl/sac_policy.hpp"
 #include "rl/torchscript.hpp"
 #endif
@@ -95,6 +94,15 @@ std::unique_ptr<core::Policy> make_policy(std::string_view spec, const core::Env
   if (rl::is_run_or_checkpoint(std::filesystem::path(spec))) return rl::load_run_policy(std::string(spec), env, seed);
 #endif
   if (spec == "scripted:door") return make_door_expert(env);
+  // A path that is not a run: say what is wrong with it rather than "unknown policy".
+  const std::filesystem::path path(spec);
+  if (!has_args && (spec.find('/') != std::string_view::npos || spec.starts_with('.'))) {
+    if (!std::filesystem::exists(path))
+      throw UserError(fmt::format("policy '{}': no such directory (a run directory written by etank train, or "
+                                  "torchscript:FILE.pt)", spec));
+    throw UserError(fmt::format("policy '{}': not a training run directory (it has no config.yaml and "
+                                "checkpoints/) nor a checkpoint directory (no manifest.json)", spec));
+  }
   throw UserError(fmt::format("unknown policy '{}' (known: {})", spec, kKnownPolicies));
 }
 

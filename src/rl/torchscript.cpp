@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -18,6 +19,34 @@ namespace etank::rl {
 namespace {
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// TorchScript's interpreter reports "The following operation failed..." first and the cause (e.g.
+// "RuntimeError: mat1 and mat2 shapes cannot be multiplied (1x44 and 3x256)") last: take the cause.
+std::string cause_of(const std::string& text) {
+  const std::size_t runtime = text.rfind("RuntimeError: ");
+  if (runtime != std::string::npos) return first_line(text.substr(runtime + 14));
+  std::string last;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string line = text.substr(start, end - start);
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+    start = end + 1;
+  }
+  return last.empty() ? first_line(text) : last;
+}
+
+// How many observation values the module takes, when it says: etank's own exports carry the normaliser's mean
+// [1, O]; otherwise the first weight matrix [out, in] of the first layer.
+std::optional<std::int64_t> expected_observation_size(const torch::jit::Module& module) {
+  if (module.hasattr("obs_mean")) {
+    const c10::IValue mean = module.attr("obs_mean");
+    if (mean.isTensor() && mean.toTensor().dim() == 2) return mean.toTensor().size(1);
+  }
+  for (const auto& parameter : module.named_parameters(/*recurse=*/true))
+    if (parameter.value.dim() == 2) return parameter.value.size(1);
+  return std::nullopt;
+}
 
 
 class TorchScriptPolicy final : public core::Policy {
@@ -114,8 +143,14 @@ std::unique_ptr<core::Policy> load_torchscript_policy(const std::filesystem::pat
   } catch (const UserError&) {
     throw;
   } catch (const std::exception& error) {  // c10::Error, or torch::jit::JITException from the interpreter
-    throw UserError(fmt::format("policy torchscript:{}: forward fails on a [1, {}] float observation ({})", name,
-                                env.observation_size, first_line(error.what())));
+    const std::optional<std::int64_t> expected = expected_observation_size(module);
+    const std::string sizes =
+        expected && *expected != static_cast<std::int64_t>(env.observation_size)
+            ? fmt::format(": the module takes {} observation values, environment '{}' gives {}", *expected, env.name,
+                          env.observation_size)
+            : "";
+    throw UserError(fmt::format("policy torchscript:{}: forward fails on a [1, {}] float observation{} ({})", name,
+                                env.observation_size, sizes, cause_of(error.what())));
   }
   if (output.numel() != static_cast<std::int64_t>(env.action_size))
     throw UserError(fmt::format("policy torchscript:{}: the module outputs {} values per observation, but environment "

@@ -88,6 +88,9 @@ std::vector<BadInput> bad_inputs() {
       {"force_that_diverges", kEval + "--policy zero --force rod:1e30,1e30,1e30", "environment 'pendulum'"},
       // --policy
       {"policy_unknown", kEval + "--policy clever", "unknown policy 'clever'"},
+      {"policy_run_directory_missing", kEval + "--policy {ws}/runs/does-not-exist", "no such directory"},
+      {"policy_directory_not_a_run", kEval + "--policy {ws}/notes/", "not a training run directory",
+       file("notes/readme.txt", "not a run")},
       {"policy_constant_out_of_range", kEval + "--policy constant:2", "outside [-1, 1]"},
       {"policy_constant_nan", kEval + "--policy constant:nan", "'nan' is not a finite number"},
       {"policy_constant_wrong_size", kEval + "--policy constant:0.1,0.2", "2 values given"},
@@ -172,6 +175,9 @@ std::vector<BadInput> bad_inputs() {
        torchscript("return x")},
       {"torchscript_forward_fails", kEval + "--policy torchscript:{ws}/policy.pt", "policy.pt",
        torchscript("return x.view(7, 7)")},
+      // The interpreter's first line says only that an operation failed: the message must carry the cause.
+      {"torchscript_wrong_input_size", kEval + "--policy torchscript:{ws}/policy.pt",
+       "shapes cannot be multiplied (1x3 and 5x1)", torchscript("return torch.mm(x, torch.ones([5, 1]))")},
       // Environment actions: a policy whose actions are not finite never reaches the physics.
       {"action_nan", kEval + "--policy torchscript:{ws}/policy.pt", "nan",
        torchscript("return torch.full_like(x[..., 0:1], float('nan'))")},
