@@ -31,6 +31,17 @@ std::vector<BandSeries> energy_bands(const DoorReportInput& input) {
     for (std::size_t k = 0; k < steps; ++k) x[k] = static_cast<double>(k + 1);
     bands.push_back(summarize_runs(paper_label(input.result.conditions[c]), x, curves, Band::min_max));
   }
+  // A condition whose curve equals an earlier one's is drawn under it: say so in its legend entry (at e* the
+  // nominal agent never depletes, so φ∞|e* is φ∞|∞ exactly).
+  for (std::size_t c = 1; c < bands.size(); ++c) {
+    for (std::size_t earlier = 0; earlier < c; ++earlier) {
+      if (bands[c].mean == bands[earlier].mean && bands[c].low == bands[earlier].low &&
+          bands[c].high == bands[earlier].high) {
+        bands[c].label += " — identical to " + bands[earlier].label.substr(0, bands[earlier].label.find(' '));
+        break;
+      }
+    }
+  }
   return bands;
 }
 
@@ -146,9 +157,12 @@ void write_door_report(const std::filesystem::path& dir, const DoorReportInput& 
   write_energy_curves(dir / "energy_curves.csv", input, bands);
   PlotSpec plot;
   plot.title = fmt::format("DoorOpening: mean energy spent ({} episodes, bands min-max)", input.options.episodes);
-  plot.x_label = "step k";
+  plot.x_label = "step k (20 ms)";
   plot.y_label = "energy spent ê_k [J]";
   plot.series = bands;
+  plot.integer_x = true;
+  plot.reference_lines.push_back({fmt::format("e* = {:.2f} J (tank's initial energy)", input.result.initial_energy_j),
+                                  input.result.initial_energy_j});
   render_band_plot(plot, dir / "fig5_energy.png");
 
   write_episodes(dir / "estimate", input.estimate);
