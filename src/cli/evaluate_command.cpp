@@ -11,15 +11,17 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
-#include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
-#include "runtime/interrupt.hpp"
 #include "io/output_dir.hpp"
+#include "runtime/interrupt.hpp"
+#include "stack/registry.hpp"
+#include "tank/tank_mode.hpp"
 
 namespace etank::cli {
 namespace {
@@ -45,9 +47,11 @@ nlohmann::json arguments_json(const EvaluateOptions& o) {
 }
 
 // A one-line bar redrawn in place on a terminal; one plain line per episode otherwise (logs, pipes).
-std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter() {
+// With the tank off its level is e0 minus what was spent, a meaningless figure near the default 1e12 J: the
+// line then shows the energy spent only.
+std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter(bool tank_gates) {
   const bool terminal = ::isatty(::fileno(stdout)) != 0;
-  return [terminal](const experiments::EpisodeRecord& e, int total) {
+  return [terminal, tank_gates](const experiments::EpisodeRecord& e, int total) {
     const int done = e.episode + 1;
     if (terminal) {
       const int width = 30;
@@ -56,9 +60,11 @@ std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter() 
                  total);
       if (done == total) fmt::print("\n");
     } else {
-      fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.6f} J, tank {:.6f} J{}\n", done,
-                 total, e.return_sum, e.steps, e.energy_spent_j, e.tank_final_j,
-                 e.depleted ? ", depleted" : "");
+      const std::string tank = tank_gates ? fmt::format(", tank {:.4f} J{}", e.tank_final_j,
+                                                        e.depleted ? " (depleted)" : "")
+                                          : std::string();
+      fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.4f} J{}\n", done, total, e.return_sum,
+                 e.steps, e.energy_spent_j, tank);
     }
     std::fflush(stdout);
   };
@@ -84,7 +90,7 @@ void run_evaluate(const EvaluateOptions& o) {
   rollout.seed = o.seed;
   rollout.policy_name = o.policy;
   rollout.step_sink = steps_sink ? &*steps_sink : nullptr;
-  rollout.on_episode_done = progress_reporter();
+  rollout.on_episode_done = progress_reporter(tank::gates_torque(config.tank_mode));
   rollout.stop_requested = runtime::interrupt_requested;  // Ctrl-C: the staged output directory is discarded
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
 
@@ -99,12 +105,16 @@ void run_evaluate(const EvaluateOptions& o) {
   io::write_file_atomic(out.staging() / "summary.json", summary.dump(2) + "\n");
   out.commit();
 
-  fmt::print(
-      "{} episodes of '{}' on {} (tank {}): mean return {:.4f}, e* estimate {:.6f} J, {} depleted, "
-      "max passivity residual {:.3g} J → {}\n",
-      o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(),
-      summary["task_energy_estimate_j"].get<double>(), summary["depletions"].get<int>(),
-      experiments::summarize(result).max_passivity_residual_j, o.out);
+  // The largest ê_N is a task energy e* only when nothing was gated; with the gate it is bounded by e0 (plus at
+  // most one interval's energy: the gate acts at the start of an interval).
+  const double max_spent_j = summary["task_energy_estimate_j"].get<double>();
+  const std::string energy = tank::gates_torque(config.tank_mode)
+                                 ? fmt::format("max energy spent {:.4f} J (gated: not a task energy), {} depleted",
+                                               max_spent_j, summary["depletions"].get<int>())
+                                 : fmt::format("task energy e* (max energy spent) {:.4f} J", max_spent_j);
+  fmt::print("{} episodes of '{}' on {} (tank {}): mean return {:.4f}, {}, max passivity residual {:.3g} J → {}\n",
+             o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(), energy,
+             experiments::summarize(result).max_passivity_residual_j, o.out);
 }
 
 }  // namespace
@@ -118,7 +128,8 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Base seed (episode i uses a seed derived from it)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seed_value());
   cmd->add_option("--out", o->out, "Results directory (written atomically)")->required();
   cmd->add_flag("--log-steps", o->log_steps, "Also write steps.csv, one row per agent step");
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");

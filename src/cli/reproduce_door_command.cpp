@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "experiments/door_study.hpp"
 
 namespace etank::cli {
@@ -55,7 +56,7 @@ void add_reproduce_door_command(CLI::App& reproduce) {
   cmd->add_option("--force-frequency", o->force_frequency_hz, "Frequency f of the field [Hz]");
   cmd->add_option("--force-body", o->force_body, "Body the field acts on");
   cmd->add_option("--margin", o->margin, "Tank e0 = e*·(1 + margin) (the paper: 0)");
-  cmd->add_option("--seed", o->seed, "First evaluation seed (e* uses held-out seeds)");
+  cmd->add_option("--seed", o->seed, "First evaluation seed (e* uses held-out seeds)")->check(seed_value());
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
   cmd->callback([o] { run(*o); });
 }

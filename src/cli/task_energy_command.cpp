@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
 #include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
@@ -94,7 +95,7 @@ void add_task_energy_command(CLI::App& app) {
   add_env_options(*cmd, o->env);
   cmd->add_option("--policy", o->policy, "Policy to measure (see etank evaluate --help)")->required();
   cmd->add_option("--episodes", o->episodes, "Episodes without the tank gate (the paper: 100)");
-  cmd->add_option("--seed", o->seed, "Base seed");
+  cmd->add_option("--seed", o->seed, "Base seed")->check(seed_value());
   cmd->add_option("--margin", o->margin, "Relative margin: recommended e0 = e*·(1 + margin)");
   cmd->add_option("--out", o->out, "Results directory: task_energy.json, episodes.csv")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");

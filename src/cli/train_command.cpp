@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
 #include "config/train_config.hpp"
 #include "stack/registry.hpp"
@@ -154,7 +155,7 @@ void add_train_command(CLI::App& app) {
   train->add_option("--config", options->config_path, "YAML config (configs/pendulum.yaml, configs/door.yaml)");
   train->add_option("--out", options->out, "Run directory to create");
   train->add_option("--resume", options->resume, "Continue the run in this directory from its latest checkpoint");
-  train->add_option("--seed", options->seed, "Random seed (overrides run.seed)");
+  train->add_option("--seed", options->seed, "Random seed (overrides run.seed)")->check(seed_value());
   train->add_option("--threads", options->threads, "Cores for the math (OpenBLAS threads; torch's pool stays at 1)");
   train->add_option("--set", options->overrides, "Override a config value: section.key=value (repeatable)");
   train->add_flag("--no-buffer-checkpoint", options->no_buffer_checkpoint,

@@ -88,6 +88,8 @@ std::vector<BadInput> bad_inputs() {
       {"force_that_diverges", kEval + "--policy zero --force rod:1e30,1e30,1e30", "environment 'pendulum'"},
       // --policy
       {"policy_unknown", kEval + "--policy clever", "unknown policy 'clever'"},
+      {"seed_negative_evaluate", kEval + "--policy zero --seed -1", "'-1' is not a non-negative integer"},
+      {"seed_negative_train", kTrain + "--seed -1", "'-1' is not a non-negative integer", file("c.yaml", "")},
       {"policy_run_directory_missing", kEval + "--policy {ws}/runs/does-not-exist", "no such directory"},
       {"policy_directory_not_a_run", kEval + "--policy {ws}/notes/", "not a training run directory",
        file("notes/readme.txt", "not a run")},
