@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "experiments/pendulum_study.hpp"
@@ -18,6 +19,7 @@ struct ReproduceOptions {
   std::string agents;
   std::string config;
   std::string out;
+  std::vector<std::string> overrides;  // appended to the profile's own, recorded in study.json
   int jobs = 2;
   double margin = 0.0;
 };
@@ -30,6 +32,7 @@ std::filesystem::path default_config(const std::string& name) {
 void run(const ReproduceOptions& o) {
   experiments::PendulumStudyOptions options;
   options.profile = experiments::pendulum_profile(o.profile);
+  options.profile.overrides.insert(options.profile.overrides.end(), o.overrides.begin(), o.overrides.end());
   options.seeds = experiments::parse_seed_list(o.seeds.empty() ? options.profile.default_seeds : o.seeds);
   options.agents = experiments::parse_agent_list(o.agents);
   options.config_path = o.config.empty() ? default_config("pendulum.yaml") : std::filesystem::path(o.config);
@@ -51,6 +54,9 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
   cmd->add_option("--agents", o->agents, "Extra agents: phi_e0_state adds the Extended State variant");
   cmd->add_option("--config", o->config, "Training config (default: configs/pendulum.yaml)");
   cmd->add_option("--out", o->out, "Study directory (re-running resumes it)")->required();
+  cmd->add_option("--set", o->overrides,
+                  "Override a training config value for every run, after the profile's: section.key=value "
+                  "(repeatable; recorded in study.json, so a resumed study must repeat it)");
   cmd->add_option("--jobs", o->jobs, "Seeds trained in parallel processes")->check(CLI::Range(1, 64));
   cmd->add_option("--margin", o->margin, "e0 = e*(φ∞)·(1 + margin) for φ_e0 (the paper: 0)")
       ->check(CLI::Range(0.0, 10.0));

@@ -270,6 +270,11 @@ std::string markdown(const PendulumStudyOptions& o, const std::map<std::string, 
                      const std::vector<Claim>& claims) {
   std::string md = fmt::format("# Pendulum study ({} profile, seeds {})\n\n", o.profile.name,
                                nlohmann::json(o.seeds).dump());
+  if (!o.profile.overrides.empty()) {
+    md += "Training config: " + o.config_path.filename().string() + " with `--set` ";
+    for (const auto& override_text : o.profile.overrides) md += "`" + override_text + "` ";
+    md += "\n\n";
+  }
   md += "| agent | final return (last tenth) | best evaluation | training energy [J] | peak ê per training "
         "episode [J] | training depletions | e* [J] | final d | TV(τ) [N·m] | TV(d) |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -323,6 +328,7 @@ std::map<std::string, AgentSummary> write_pendulum_report(const PendulumStudyOpt
                        {"training_energy_inf_over_e0", mean(inf.training_energy_j) / mean(e0.training_energy_j)},
                        {"peak_episode_energy_inf_over_e0", mean(inf.peak_episode_energy_j) / mean(e0.peak_episode_energy_j)}};
   const json summary = {{"profile", o.profile.name},
+                        {"overrides", o.profile.overrides},
                         {"seeds", o.seeds},
                         {"agents", agents},
                         {"claims", to_json(claims)},
