@@ -12,31 +12,62 @@
 
 namespace etank::cli {
 
-void add_env_options(CLI::App& command, EnvOptions& options) {
-  command
-      .add_option("--env", options.env,
-                  fmt::format("Environment: {}", fmt::join(stack::known_env_names(), ", ")))
-      ->capture_default_str();
-  command
-      .add_option("--tank", options.tank_mode,
-                  "Tank mode: off (measure only), inference (gate), extended_termination, extended_state")
-      ->capture_default_str();
-  command.add_option("--tank-init", options.tank_init_j, "Initial tank energy e0 [J]")->capture_default_str();
-  command.add_option("--tank-threshold", options.tank_threshold_j, "Depletion threshold ε [J]")
-      ->capture_default_str();
-  command.add_option("--tank-rule", options.tank_rule, "Tank update rule: no_refill (the paper) or exact")
-      ->capture_default_str();
-  command.add_option("--tank-max", options.tank_max_j, "Saturation of refills e_max [J] (exact rule only)");
+namespace {
+
+// `train` takes every setting from its config file unless a flag is given, so its help must not show the
+// struct's defaults as if they applied; the other commands use them.
+CLI::Option* with_default(CLI::Option* option, EnvFlagSet set) {
+  return set == EnvFlagSet::train ? option : option->capture_default_str();
+}
+
+std::string described(const std::string& text, EnvFlagSet set, const std::string& config_key,
+                      const std::string& default_text = "") {
+  if (set == EnvFlagSet::train) return fmt::format("{} (default: the config's {})", text, config_key);
+  return default_text.empty() ? text : fmt::format("{} (default: {})", text, default_text);
+}
+
+}  // namespace
+
+void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
+  with_default(command.add_option("--env", options.env,
+                                  described(fmt::format("Environment: {}", fmt::join(stack::known_env_names(), ", ")),
+                                            set, "env.name")),
+               set);
+  if (set == EnvFlagSet::task_energy) {
+    // e* is measured without the gate (Sec. IV-A): the only mode, shown so that nobody looks for another.
+    command.add_option("--tank", options.tank_mode, "Tank mode: off only (e* is measured without the gate)")
+        ->capture_default_str();
+  } else {
+    with_default(command.add_option("--tank", options.tank_mode,
+                                    described("Tank mode: off (measure only), inference (gate), "
+                                              "extended_termination, extended_state",
+                                              set, "tank.mode")),
+                 set);
+    with_default(command.add_option("--tank-init", options.tank_init_j,
+                                    described("Initial tank energy e0 [J]", set, "tank.initial_energy_j")),
+                 set);
+    with_default(command.add_option("--tank-threshold", options.tank_threshold_j,
+                                    described("Depletion threshold ε [J]", set, "tank.threshold_j")),
+                 set);
+    with_default(command.add_option("--tank-rule", options.tank_rule,
+                                    described("Tank update rule: no_refill (the paper) or exact", set, "tank.rule")),
+                 set);
+    command.add_option(
+        "--tank-max", options.tank_max_j,
+        described("Saturation of refills e_max [J] (exact rule only; default: none)", set, "tank.max_energy_j"));
+  }
   command.add_option("--force", options.force,
-                     "Constant external force on a body, world frame [N], from agent step STEP on: "
-                     "BODY:FX,FY,FZ[@STEP]");
+                     described("Constant external force on a body, world frame [N], from agent step STEP on: "
+                               "BODY:FX,FY,FZ[@STEP]",
+                               set, "env.force", "none"));
   command.add_option("--force-periodic", options.periodic_force,
-                     "Periodic external force on a body, world frame: F(t) = (FX,FY,FZ)·sin(2π·HZ·t) [N]: "
-                     "BODY:FX,FY,FZ~HZ");
-  command
-      .add_option("--passivity-tol", options.passivity_tolerance_j,
-                  "Residual above which a step counts as a passivity violation [J]")
-      ->capture_default_str();
+                     described("Periodic external force on a body, world frame: F(t) = (FX,FY,FZ)·sin(2π·HZ·t) "
+                               "[N]: BODY:FX,FY,FZ~HZ",
+                               set, "env.periodic_force", "none"));
+  with_default(command.add_option("--passivity-tol", options.passivity_tolerance_j,
+                                  described("Residual above which a step counts as a passivity violation [J]", set,
+                                            "env.passivity_tolerance_j")),
+               set);
 }
 
 stack::EnvConfig to_env_config(const EnvOptions& options) {
@@ -63,8 +94,7 @@ stack::EnvConfig to_env_config(const EnvOptions& options) {
   if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
   if (options.periodic_force) config.periodic_force = wrappers::parse_periodic_force(*options.periodic_force);
   if (!std::isfinite(options.passivity_tolerance_j) || options.passivity_tolerance_j < 0.0) {
-    throw UserError(
-        fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
+    throw UserError(fmt::format("--passivity-tol {} must be a finite energy >= 0 J", options.passivity_tolerance_j));
   }
   config.passivity_tolerance_j = options.passivity_tolerance_j;
   return config;

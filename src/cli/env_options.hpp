@@ -26,7 +26,14 @@ struct EnvOptions {
   double passivity_tolerance_j = 1e-6;
 };
 
-void add_env_options(CLI::App& command, EnvOptions& options);
+// Which environment flags a command takes and how its help states their defaults.
+enum class EnvFlagSet {
+  evaluate,     // every flag; the defaults below apply
+  train,        // every flag; the config file decides what a flag does not give
+  task_energy,  // no tank settings: e* is measured with the tank off and an unreachable budget
+};
+
+void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set);
 
 // Throws UserError naming the flag and its value.
 stack::EnvConfig to_env_config(const EnvOptions& options);

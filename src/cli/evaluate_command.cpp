@@ -11,8 +11,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
+#include "cli/validators.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
@@ -56,13 +56,12 @@ std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter(bo
     if (terminal) {
       const int width = 30;
       const int filled = done * width / total;
-      fmt::print("\r[{}{}] {}/{} episodes", std::string(filled, '#'), std::string(width - filled, ' '), done,
-                 total);
+      fmt::print("\r[{}{}] {}/{} episodes", std::string(filled, '#'), std::string(width - filled, ' '), done, total);
       if (done == total) fmt::print("\n");
     } else {
-      const std::string tank = tank_gates ? fmt::format(", tank {:.4f} J{}", e.tank_final_j,
-                                                        e.depleted ? " (depleted)" : "")
-                                          : std::string();
+      const std::string tank = tank_gates
+                                   ? fmt::format(", tank {:.4f} J{}", e.tank_final_j, e.depleted ? " (depleted)" : "")
+                                   : std::string();
       fmt::print("episode {}/{}: return {:.4f}, steps {}, energy spent {:.4f} J{}\n", done, total, e.return_sum,
                  e.steps, e.energy_spent_j, tank);
     }
@@ -122,9 +121,10 @@ void run_evaluate(const EvaluateOptions& o) {
 void add_evaluate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Run a policy for N episodes and log every joule");
   auto o = std::make_shared<EvaluateOptions>();
-  add_env_options(*cmd, o->env);
+  add_env_options(*cmd, o->env, EnvFlagSet::evaluate);
   cmd->add_option("--policy", o->policy,
-                  "zero | random | constant:V[,V...] | sine:AMPLITUDE,FREQ_HZ (and trained/scripted kinds)")
+                  "zero | random | constant:V[,V...] | sine:AMPLITUDE,FREQ_HZ | scripted:door | a training run "
+                  "directory (its deterministic SAC actor) | torchscript:FILE.pt")
       ->capture_default_str();
   cmd->add_option("--episodes", o->episodes, "Number of episodes")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Base seed (episode i uses a seed derived from it)")

@@ -46,17 +46,23 @@ void run(const ReproduceDoorOptions& o) {
 }  // namespace
 
 void add_reproduce_door_command(CLI::App& reproduce) {
-  auto* cmd = reproduce.add_subcommand("door", "Fig. 5: a third-party agent on DoorOpening, with and without the "
-                                               "tank at e*, nominal and under a force field");
+  auto* cmd = reproduce.add_subcommand("door",
+                                       "Fig. 5: a third-party agent on DoorOpening, with and without the "
+                                       "tank at e*, nominal and under a force field");
   auto o = std::make_shared<ReproduceDoorOptions>();
   cmd->add_option("--out", o->out, "Results directory (must be new or empty unless --overwrite)")->required();
-  cmd->add_option("--episodes", o->episodes, "Episodes for e* and per condition (the paper: 100)");
-  cmd->add_option("--policy", o->policy, "The agent: scripted:door, a trained run, a TorchScript file");
-  cmd->add_option("--force-magnitude", o->force_magnitude_n, "Amplitude A of the field A·sin(2πft)·z on the hand [N]");
-  cmd->add_option("--force-frequency", o->force_frequency_hz, "Frequency f of the field [Hz]");
-  cmd->add_option("--force-body", o->force_body, "Body the field acts on");
-  cmd->add_option("--margin", o->margin, "Tank e0 = e*·(1 + margin) (the paper: 0)");
-  cmd->add_option("--seed", o->seed, "First evaluation seed (e* uses held-out seeds)")->check(seed_value());
+  cmd->add_option("--episodes", o->episodes, "Episodes for e* and per condition (the paper: 100)")
+      ->capture_default_str();
+  cmd->add_option("--policy", o->policy, "The agent: scripted:door, a trained run, a TorchScript file")
+      ->capture_default_str();
+  cmd->add_option("--force-magnitude", o->force_magnitude_n, "Amplitude A of the field A·sin(2πft)·z on the hand [N]")
+      ->capture_default_str();
+  cmd->add_option("--force-frequency", o->force_frequency_hz, "Frequency f of the field [Hz]")->capture_default_str();
+  cmd->add_option("--force-body", o->force_body, "Body the field acts on")->capture_default_str();
+  cmd->add_option("--margin", o->margin, "Tank e0 = e*·(1 + margin) (the paper: 0)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "First evaluation seed (e* uses held-out seeds)")
+      ->capture_default_str()
+      ->check(seed_value());
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
   cmd->callback([o] { run(*o); });
 }

@@ -49,7 +49,9 @@ void run(const ReproduceOptions& o) {
 void add_reproduce_pendulum_command(CLI::App& reproduce) {
   auto* cmd = reproduce.add_subcommand("pendulum", "Fig. 6: train φ∞ and φ_e0, measure e*, compare in inference");
   auto o = std::make_shared<ReproduceOptions>();
-  cmd->add_option("--profile", o->profile, "quick (minutes, the README's main job), paper (Table I) or smoke");
+  cmd->add_option("--profile", o->profile,
+                  "quick (minutes, the README's main job), paper (Table I, hours) or smoke (seconds)")
+      ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "Comma-separated seeds (default: paper 0,7,11,17,29; quick 0,7,11; smoke 0,1)");
   cmd->add_option("--agents", o->agents, "Extra agents: phi_e0_state adds the Extended State variant");
   cmd->add_option("--config", o->config, "Training config (default: configs/pendulum.yaml)");
@@ -57,8 +59,11 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
   cmd->add_option("--set", o->overrides,
                   "Override a training config value for every run, after the profile's: section.key=value "
                   "(repeatable; recorded in study.json, so a resumed study must repeat it)");
-  cmd->add_option("--jobs", o->jobs, "Seeds trained in parallel processes")->check(CLI::Range(1, 64));
+  cmd->add_option("--jobs", o->jobs, "Seeds trained in parallel processes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--margin", o->margin, "e0 = e*(φ∞)·(1 + margin) for φ_e0 (the paper: 0)")
+      ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
   cmd->callback([o] { run(*o); });
 }

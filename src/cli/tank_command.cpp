@@ -34,8 +34,8 @@ void run_demo(const DemoOptions& options) {
 
   fmt::print("energy tank demo: rule={}, e0={} J, eps={} J, dt={} s\n", options.rule, config.initial_energy_j,
              config.threshold_j, options.dt_s);
-  fmt::print("{:>4} {:>7} {:>10} {:>10} {:>11} {:>11} {:>11} {:>6}\n", "k", "t[s]", "w[N·m]", "w̄[N·m]",
-             "Δq[rad]", "Δe[J]", "level[J]", "spent[J]");
+  fmt::print("{:>4} {:>7} {:>10} {:>10} {:>11} {:>11} {:>11} {:>6}\n", "k", "t[s]", "w[N·m]", "w̄[N·m]", "Δq[rad]",
+             "Δe[J]", "level[J]", "spent[J]");
   for (int k = 0; k < options.steps; ++k) {
     const double t = k * options.dt_s;
     const double w[1] = {torque_nm(t)};
@@ -44,8 +44,8 @@ void run_demo(const DemoOptions& options) {
     const double q_before[1] = {joint_angle_rad(t)};
     const double q_after[1] = {joint_angle_rad(t + options.dt_s)};
     const double delta_e = energy_tank.update(w_bar, q_before, q_after);
-    fmt::print("{:>4} {:>7.2f} {:>10.4f} {:>10.4f} {:>11.5f} {:>11.5f} {:>11.5f} {:>8.5f}{}\n", k, t, w[0],
-               w_bar[0], q_after[0] - q_before[0], delta_e, energy_tank.level(), energy_tank.spent(),
+    fmt::print("{:>4} {:>7.2f} {:>10.4f} {:>10.4f} {:>11.5f} {:>11.5f} {:>11.5f} {:>8.5f}{}\n", k, t, w[0], w_bar[0],
+               q_after[0] - q_before[0], delta_e, energy_tank.level(), energy_tank.spent(),
                energy_tank.depleted() ? "  depleted" : "");
   }
   fmt::print("final: level {:.6f} J, spent {:.6f} J, refilled {:.6f} J, depleted: {}\n", energy_tank.level(),
@@ -59,11 +59,15 @@ void add_tank_command(CLI::App& app) {
   tank_cmd->require_subcommand(1);
   auto* demo = tank_cmd->add_subcommand("demo", "Drive a tank with a synthetic 1-DoF trajectory");
   auto options = std::make_shared<DemoOptions>();
-  demo->add_option("--steps", options->steps, "Number of sampling intervals")->check(CLI::Range(1, 1000000));
-  demo->add_option("--dt", options->dt_s, "Sampling interval T [s]")->check(CLI::PositiveNumber);
-  demo->add_option("--tank-init", options->initial_energy_j, "Initial energy e0 [J]");
-  demo->add_option("--tank-threshold", options->threshold_j, "Depletion threshold ε [J]");
-  demo->add_option("--tank-rule", options->rule, "Update rule")->check(CLI::IsMember({"no_refill", "exact"}));
+  demo->add_option("--steps", options->steps, "Number of sampling intervals")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  demo->add_option("--dt", options->dt_s, "Sampling interval T [s]")->capture_default_str()->check(CLI::PositiveNumber);
+  demo->add_option("--tank-init", options->initial_energy_j, "Initial energy e0 [J]")->capture_default_str();
+  demo->add_option("--tank-threshold", options->threshold_j, "Depletion threshold ε [J]")->capture_default_str();
+  demo->add_option("--tank-rule", options->rule, "Update rule")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"no_refill", "exact"}));
   demo->callback([options] { run_demo(*options); });
 }
 

@@ -7,17 +7,17 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
-#include "stack/registry.hpp"
+#include "cli/validators.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
-#include "runtime/platform.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
-#include "runtime/interrupt.hpp"
 #include "io/output_dir.hpp"
+#include "runtime/interrupt.hpp"
+#include "runtime/platform.hpp"
+#include "stack/registry.hpp"
 #include "tank/task_energy.hpp"
 
 namespace etank::cli {
@@ -81,10 +81,11 @@ void run_task_energy(TaskEnergyOptions o) {
   io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());
   io::write_file_atomic(out.staging() / "task_energy.json", report.dump(2) + "\n");
   out.commit();
-  fmt::print("task energy of '{}' on {} over {} episodes: e* = {:.6f} J (mean {:.6f}, p95 {:.6f}); "
-             "recommended e0 = {:.6f} J → {}\n",
-             o.policy, o.env.env, o.episodes, e_star, estimator.mean_j(), estimator.p95_j(),
-             report["recommended_initial_energy_j"].get<double>(), o.out);
+  fmt::print(
+      "task energy of '{}' on {} over {} episodes: e* = {:.6f} J (mean {:.6f}, p95 {:.6f}); "
+      "recommended e0 = {:.6f} J → {}\n",
+      o.policy, o.env.env, o.episodes, e_star, estimator.mean_j(), estimator.p95_j(),
+      report["recommended_initial_energy_j"].get<double>(), o.out);
 }
 
 }  // namespace
@@ -92,11 +93,14 @@ void run_task_energy(TaskEnergyOptions o) {
 void add_task_energy_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("task-energy", "Estimate the task energy e* of a policy (Sec. IV-A)");
   auto o = std::make_shared<TaskEnergyOptions>();
-  add_env_options(*cmd, o->env);
-  cmd->add_option("--policy", o->policy, "Policy to measure (see etank evaluate --help)")->required();
-  cmd->add_option("--episodes", o->episodes, "Episodes without the tank gate (the paper: 100)");
-  cmd->add_option("--seed", o->seed, "Base seed")->check(seed_value());
-  cmd->add_option("--margin", o->margin, "Relative margin: recommended e0 = e*·(1 + margin)");
+  add_env_options(*cmd, o->env, EnvFlagSet::task_energy);
+  cmd->add_option("--policy", o->policy,
+                  "Policy to measure: any kind etank evaluate takes (a training run directory, "
+                  "torchscript:FILE.pt, scripted:door, ...)")
+      ->required();
+  cmd->add_option("--episodes", o->episodes, "Episodes without the tank gate (the paper: 100)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Base seed")->capture_default_str()->check(seed_value());
+  cmd->add_option("--margin", o->margin, "Relative margin: recommended e0 = e*·(1 + margin)")->capture_default_str();
   cmd->add_option("--out", o->out, "Results directory: task_energy.json, episodes.csv")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
   cmd->callback([o] { run_task_energy(*o); });

@@ -13,16 +13,16 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/validators.hpp"
 #include "cli/env_options.hpp"
+#include "cli/validators.hpp"
 #include "config/train_config.hpp"
-#include "stack/registry.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
-#include "runtime/blas.hpp"
-#include "runtime/interrupt.hpp"
 #include "rl/run_files.hpp"
 #include "rl/trainer.hpp"
+#include "runtime/blas.hpp"
+#include "runtime/interrupt.hpp"
+#include "stack/registry.hpp"
 
 namespace etank::cli {
 namespace fs = std::filesystem;
@@ -34,36 +34,50 @@ struct TrainCommandOptions {
   std::optional<int> threads;
   std::vector<std::string> overrides;
   bool no_buffer_checkpoint = false;
+  bool overwrite = false;
   EnvOptions env;
 };
 
 bool given(CLI::App* command, const std::string& flag) { return command->get_option(flag)->count() > 0; }
 
 // The flags that set something a run records in its config.yaml (all but --threads and --resume itself).
-const std::vector<std::string> kSettingFlags = {"--config", "--out",       "--seed",           "--env",
-                                                "--tank",   "--tank-init", "--tank-threshold", "--tank-rule",
-                                                "--tank-max", "--force",   "--force-periodic", "--passivity-tol",
-                                                "--no-buffer-checkpoint"};
+const std::vector<std::string> kSettingFlags = {"--config",
+                                                "--out",
+                                                "--seed",
+                                                "--env",
+                                                "--tank",
+                                                "--tank-init",
+                                                "--tank-threshold",
+                                                "--tank-rule",
+                                                "--tank-max",
+                                                "--force",
+                                                "--force-periodic",
+                                                "--passivity-tol",
+                                                "--no-buffer-checkpoint",
+                                                "--overwrite"};
 
 // A resumed run continues exactly as recorded. The one change accepted is more training episodes, given as
 // --set schedule.training_episodes=N; everything else would change the run behind its record.
 config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* command) {
   for (const std::string& flag : kSettingFlags) {
     if (given(command, flag))
-      throw UserError(fmt::format("--resume continues {} exactly as recorded in its config.yaml: {} would change "
-                                  "the run; start a new run with --out to train differently (with --resume only "
-                                  "--threads and --set schedule.training_episodes=N are accepted)",
-                                  o.resume, flag));
+      throw UserError(
+          fmt::format("--resume continues {} exactly as recorded in its config.yaml: {} would change "
+                      "the run; start a new run with --out to train differently (with --resume only "
+                      "--threads and --set schedule.training_episodes=N are accepted)",
+                      o.resume, flag));
   }
   for (const std::string& assignment : o.overrides) {
     if (!assignment.starts_with("schedule.training_episodes="))
-      throw UserError(fmt::format("--resume {}: --set {} would change the recorded run; only "
-                                  "--set schedule.training_episodes=N (to train longer) is accepted",
-                                  o.resume, assignment));
+      throw UserError(
+          fmt::format("--resume {}: --set {} would change the recorded run; only "
+                      "--set schedule.training_episodes=N (to train longer) is accepted",
+                      o.resume, assignment));
   }
   const fs::path saved_path = fs::path(o.resume) / rl::kRunConfigFile;
   if (!fs::exists(saved_path) || !fs::is_directory(fs::path(o.resume) / "checkpoints"))
-    throw UserError(fmt::format("--resume {}: not a training run directory (no config.yaml and checkpoints/)", o.resume));
+    throw UserError(
+        fmt::format("--resume {}: not a training run directory (no config.yaml and checkpoints/)", o.resume));
   const config::TrainConfig saved = config::load_train_config(saved_path.string());
   config::TrainConfig c = config::load_train_config(saved_path.string(), o.overrides);
   if (o.threads) c.run.threads = *o.threads;
@@ -98,6 +112,23 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   return c;
 }
 
+// --out names a directory with files: without --overwrite that is a mistake; with it, only a training run is
+// replaced, so that a mistyped path cannot delete a folder that is not etank's.
+void replace_or_refuse(const fs::path& run_dir, bool overwrite) {
+  if (!overwrite)
+    throw UserError(
+        fmt::format("--out {} already holds files; choose another directory, --resume it, or "
+                    "--overwrite to replace the run",
+                    run_dir.string()));
+  if (!fs::exists(run_dir / rl::kRunConfigFile))
+    throw UserError(fmt::format("--overwrite {}: not a training run directory (no {}), so it is left as it is",
+                                run_dir.string(), rl::kRunConfigFile));
+  std::error_code error;
+  fs::remove_all(run_dir, error);
+  if (error)
+    throw UserError(fmt::format("--overwrite {}: cannot remove the old run: {}", run_dir.string(), error.message()));
+}
+
 void run_train(const TrainCommandOptions& o, CLI::App* command) {
   if (!o.resume.empty() && !o.out.empty() && fs::path(o.out) != fs::path(o.resume))
     throw UserError("--out and --resume name different directories; --resume continues in place");
@@ -110,8 +141,7 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
 
   const fs::path run_dir = resume ? fs::path(o.resume) : fs::path(o.out);
   if (!resume) {
-    if (io::directory_has_entries(run_dir))
-      throw UserError(fmt::format("--out {} already holds files; choose another directory or --resume it", o.out));
+    if (io::directory_has_entries(run_dir)) replace_or_refuse(run_dir, o.overwrite);
     std::error_code error;
     fs::create_directories(run_dir / "checkpoints", error);
     if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", o.out, error.message()));
@@ -128,9 +158,10 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
   options.progress_bar = ::isatty(::fileno(stdout)) != 0;
   const rl::TrainSummary summary = rl::train(config, options);
   if (summary.already_complete) {
-    fmt::print("{} is already complete ({} of {} training episodes); nothing to do (to train longer: --resume {} "
-               "--set schedule.training_episodes=N)\n",
-               run_dir.string(), summary.epochs_done, summary.epochs_total, run_dir.string());
+    fmt::print(
+        "{} is already complete ({} of {} training episodes); nothing to do (to train longer: --resume {} "
+        "--set schedule.training_episodes=N)\n",
+        run_dir.string(), summary.epochs_done, summary.epochs_total, run_dir.string());
     return;
   }
   if (summary.interrupted) {
@@ -156,11 +187,14 @@ void add_train_command(CLI::App& app) {
   train->add_option("--out", options->out, "Run directory to create");
   train->add_option("--resume", options->resume, "Continue the run in this directory from its latest checkpoint");
   train->add_option("--seed", options->seed, "Random seed (overrides run.seed)")->check(seed_value());
-  train->add_option("--threads", options->threads, "Cores for the math (OpenBLAS threads; torch's pool stays at 1)");
+  train->add_option("--threads", options->threads,
+                    "Cores for the math: OpenBLAS threads, 0 = OPENBLAS_NUM_THREADS or all cores (default: "
+                    "the config's run.threads; torch's pool stays at 1)");
   train->add_option("--set", options->overrides, "Override a config value: section.key=value (repeatable)");
+  train->add_flag("--overwrite", options->overwrite, "Replace an existing training run in --out (nothing else)");
   train->add_flag("--no-buffer-checkpoint", options->no_buffer_checkpoint,
                   "Do not save the replay buffer with the latest checkpoint");
-  add_env_options(*train, options->env);
+  add_env_options(*train, options->env, EnvFlagSet::train);
   train->callback([options, train] { run_train(*options, train); });
 }
 

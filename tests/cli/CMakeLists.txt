@@ -2,6 +2,10 @@ etank_add_test(cli_test
   SOURCES cli_test.cpp
   LIBS etank_io)
 add_dependencies(cli_test etank)
+etank_add_test(cli_help_test
+  SOURCES help_test.cpp
+  LIBS etank_io)
+add_dependencies(cli_help_test etank)
 if(TARGET etank_sim)
   etank_add_test(task_energy_cli_test
     SOURCES task_energy_cli_test.cpp

@@ -139,6 +139,14 @@ std::vector<BadInput> bad_inputs() {
          write_text(ws / "out" / "notes.txt", "mine");
        }},
       {"train_resume_not_a_run", "train --resume {ws}", "not a training run directory"},
+      {"train_overwrite_not_a_run", kTrain + "--overwrite", "not a training run directory (no config.yaml), so it is left",
+       [](const fs::path& ws) {
+         write_text(ws / "c.yaml", "");
+         write_text(ws / "out" / "notes.txt", "mine");
+       }},
+      {"train_overwrite_with_resume", "train --resume {ws}/run --overwrite", "--overwrite would change the run",
+       broken_run([](const fs::path&) {})},
+      {"task_energy_tank_budget", "task-energy --policy zero --tank-init 5 --out {ws}/out", "--tank-init"},
       {"train_too_many_threads", kTrain + "--threads 300", "--threads 300", file("c.yaml", "")},
       {"train_without_config", "train --out {ws}/out", "--config"},
       // Checkpoints (a real run directory, then damaged)

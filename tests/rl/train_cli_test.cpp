@@ -114,6 +114,21 @@ TEST_F(TrainCliTest, ResumingACompleteRunSaysSoAndChangesNothing) {
   EXPECT_EQ(fs::last_write_time(run_dir() / "progress.csv"), before);
 }
 
+TEST_F(TrainCliTest, OverwriteReplacesATrainingRunAndNothingElse) {
+  const fs::path copy = root_ / "overwritten";
+  fs::copy(run_dir(), copy, fs::copy_options::recursive);
+  std::ofstream(copy / "stale_marker.txt") << "from the old run";
+  const std::string retrain = "train --config " + kConfig + " --out " + copy.string() +
+                              " --set schedule.training_episodes=1" + kSchedule;
+  EXPECT_NE(expect_one_line_error(retrain).find("--overwrite"), std::string::npos) << "refused without --overwrite";
+  EXPECT_TRUE(fs::exists(copy / "stale_marker.txt"));
+  const auto result = run_etank(retrain + " --overwrite");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_FALSE(fs::exists(copy / "stale_marker.txt")) << "the old run is gone";
+  const io::CsvTable progress = io::read_csv((copy / "progress.csv").string());
+  EXPECT_EQ(progress.rows.size(), 1u) << "the new run's one episode, not the old run's two";
+}
+
 TEST_F(TrainCliTest, ConfigMistakesAreOneLineAndWriteNothing) {
   const fs::path out = root_ / "never";
   EXPECT_NE(expect_one_line_error("train --config " + kConfig + " --out " + out.string() + " --set sac.momentum=0.9")
