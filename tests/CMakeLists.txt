@@ -7,9 +7,12 @@ include(GoogleTest)
 add_library(etank_test_main STATIC support/test_main.cpp)
 target_link_libraries(etank_test_main PUBLIC etank_runtime GTest::gtest PRIVATE etank_warnings)
 
-# etank_add_test(NAME SOURCES... LIBS ...): one gtest binary, its tests discovered into CTest.
+# etank_add_test(NAME SOURCES... LIBS ... [LONG]): one gtest binary. It is one CTest test: a test process
+# that links libtorch takes ~1 s to start (~3 s under ASan), more than most of our tests take to run, so one
+# process per binary instead of one per test case saves most of the suite's time. LONG binaries (minutes per
+# case) have each case discovered as its own CTest test, started first, so that their cases run in parallel.
 function(etank_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "LONG" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   if(ARG_LIBS MATCHES "etank_(sim|envs|wrappers|stack|rl|experiments|runtime)")
     set(test_main etank_test_main)
@@ -19,7 +22,13 @@ function(etank_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} ${test_main} GTest::gtest etank_warnings)
   target_compile_definitions(${name} PRIVATE ETANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               ETANK_BINARY="$<TARGET_FILE:etank>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}")
+  if(ARG_LONG)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}" COST 1000)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}")
+  endif()
 endfunction()
 
 add_subdirectory(layering)

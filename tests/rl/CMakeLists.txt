@@ -18,7 +18,7 @@ if(TARGET etank_sim)
   etank_use_torch_pch(rl_train_cli_test)
 endif()
 if(TARGET etank_sim)
-  etank_add_test(rl_learning_test
+  etank_add_test(rl_learning_test LONG
     SOURCES learning_test.cpp
     LIBS etank_rl etank_stack)
 endif()

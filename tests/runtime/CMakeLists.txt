@@ -2,4 +2,5 @@
 add_executable(runtime_test process_test.cpp)
 target_link_libraries(runtime_test PRIVATE etank_runtime etank_stack ${TORCH_LIBRARIES} GTest::gtest GTest::gtest_main
                                            etank_warnings)
-gtest_discover_tests(runtime_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}")
+add_test(NAME runtime_test COMMAND runtime_test)
+set_tests_properties(runtime_test PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}")
