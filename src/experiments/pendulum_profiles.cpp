@@ -5,22 +5,16 @@
 namespace etank::experiments {
 
 StudyProfile pendulum_profile(const std::string& name) {
-  // quick: the README's main job — minutes on 2 cores, enough training for the energy effect to show.
+  // quick: the README's main job — ~10 minutes on 2 cores, the authors' schedule on smaller networks, shorter.
   // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
   if (name == "paper") return {"paper", {}, 100, "0,7,11,17,29"};
   if (name == "quick") {
-    // The configured schedule needs ~500k updates per run; quick keeps SAC + gSDE + the tank and trades only
-    // speed: narrower networks, 500-step training episodes with one update per env step spread over each
-    // rollout, faster soft updates, more initial exploration (the settings tests/rl/learning_test.cpp shows to
-    // swing the Pendulum up within 25 000 steps).
+    // The authors' schedule (configs/pendulum.yaml: 2500-step training episodes, 500-step rollouts each
+    // followed by 500 updates, best of periodic evaluations, their normalisation and learning rates) with the
+    // two changes that buy the 10-minute budget: [64, 64] networks (≈ 2.6 ms per update here instead of ≈ 10)
+    // and 25 training episodes instead of 200 (evaluated every 5 instead of every 20, so that "best" chooses).
     return {"quick",
-            {"sac.hidden_layers=[64,64]", "sac.batch_size=128", "sac.lr_schedule=constant", "sac.actor_lr=0.001",
-             "sac.critic_lr=0.001", "sac.tau=0.01", "sac.target_update_period=1", "schedule.training_episodes=50",
-             "schedule.training_episode_steps=500", "schedule.learning_starts=1000", "schedule.train_freq=500",
-             "schedule.gradient_steps=500", "schedule.update_order=interleaved", "exploration.sde_resample=episode",
-             "evaluation.every_episodes=0", "evaluation.policy=last", "normalization.rewards=false",
-             "normalization.observation_clip=10", "exploration.action_noise_std=0", "exploration.log_std_init=-1",
-             "run.checkpoint_every_epochs=10"},
+            {"sac.hidden_layers=[64,64]", "schedule.training_episodes=25", "evaluation.every_episodes=5"},
             30,
             "0,7,11"};
   }
