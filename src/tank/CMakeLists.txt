@@ -2,6 +2,9 @@ add_library(etank_tank
   energy_tank.cpp
   task_energy.cpp
   tank_mode.cpp
-  passivity_monitor.cpp)
+  passivity_monitor.cpp
+  energy_books.cpp
+  gate_shaping.cpp
+  multi_port_tank.cpp)
 target_include_directories(etank_tank PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_tank PRIVATE etank_warnings)

@@ -68,21 +68,78 @@ void validate(const TankConfig& c) {
            number(c.initial_energy_j));
     }
   }
+  if (!std::isfinite(c.smooth_band_j) || c.smooth_band_j < 0.0) {
+    fail("tank smooth_band_j = " + number(c.smooth_band_j) + ": must be a finite energy >= 0 J");
+  }
+  if (c.power_limit_w && !(std::isfinite(*c.power_limit_w) && *c.power_limit_w > 0.0)) {
+    fail("tank power_limit_w = " + number(*c.power_limit_w) + ": must be a finite power > 0 W");
+  }
+  if (c.refill_stop_j) {
+    const double stop = *c.refill_stop_j;
+    if (c.rule != UpdateRule::exact) {
+      fail("tank refill_stop_j = " + number(stop) +
+           " is only meaningful with the exact rule (no_refill never refills)");
+    }
+    if (!std::isfinite(stop) || stop <= c.threshold_j) {
+      fail("tank refill_stop_j = " + number(stop) + ": must be finite and > threshold_j = " +
+           number(c.threshold_j));
+    }
+    if (c.max_energy_j && stop > *c.max_energy_j) {
+      fail("tank refill_stop_j = " + number(stop) + ": must be <= max_energy_j = " + number(*c.max_energy_j));
+    }
+  }
+}
+
+double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) {
+  if (c.rule == UpdateRule::no_refill) return 0.0;
+  if (c.refill_stop_j && level_j >= *c.refill_stop_j) return 0.0;
+  if (c.max_energy_j) return std::max(0.0, std::min(offered_j, *c.max_energy_j - level_j));
+  return offered_j;
 }
 
 EnergyTank::EnergyTank(const TankConfig& config) : config_(config), level_j_(config.initial_energy_j) {
   validate(config_);
 }
 
-bool EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) const {
-  require_same_size(w.size(), w_bar.size(), "gated torque");
+namespace {
+void require_finite_torque(std::span<const double> w) {
   // One pass: w·0 is 0 for finite w and NaN otherwise, so a single check at the end finds any bad entry.
   double poison = 0.0;
   for (double value : w) poison += value * 0.0;
   if (poison != 0.0) require_finite(w, "torque");  // names the culprit
-  const bool open = !depleted();
-  for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = open ? w[i] : 0.0;
-  return open;
+}
+}  // namespace
+
+double EnergyTank::gate_factor() const {
+  return level_gate_factor(level_j_, config_.threshold_j, config_.smooth_band_j, config_.smooth_profile);
+}
+
+double EnergyTank::gate_factor(std::span<const double> w, std::span<const double> qdot) const {
+  require_same_size(w.size(), qdot.size(), "joint velocity");
+  require_finite_torque(w);
+  const double level_factor = gate_factor();
+  if (!config_.power_limit_w || level_factor == 0.0) return level_factor;
+  const double factor = power_limited_factor(level_factor, w, qdot, *config_.power_limit_w);
+  if (!std::isfinite(factor)) require_finite(qdot, "joint velocity");
+  return factor;
+}
+
+bool EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) const {
+  if (config_.power_limit_w) {
+    throw std::logic_error("energy tank: a power limit needs the joint velocity: call gate(w, qdot, w_bar)");
+  }
+  require_same_size(w.size(), w_bar.size(), "gated torque");
+  require_finite_torque(w);
+  const double factor = gate_factor();
+  scale_torque(factor, w, w_bar);
+  return factor > 0.0;
+}
+
+bool EnergyTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
+  require_same_size(w.size(), w_bar.size(), "gated torque");
+  const double factor = gate_factor(w, qdot);
+  scale_torque(factor, w, w_bar);
+  return factor > 0.0;
 }
 
 double EnergyTank::update(std::span<const double> w, std::span<const double> q_before,
@@ -115,23 +172,21 @@ double EnergyTank::update_with_displacement(std::span<const double> w, std::span
 
 double EnergyTank::account(double work_j) {
   if (work_j >= 0.0) {
-    level_j_ -= work_j;
-    spent_j_ += work_j;
-    return work_j;
+    const double booked_j = books_.draw(work_j);
+    level_j_ = config_.initial_energy_j + books_.change_j();
+    return booked_j;
   }
-  if (config_.rule == UpdateRule::no_refill) return 0.0;
-  // Exact rule: negative actuator work flows back into the tank, saturated at e_max.
-  double inflow_j = -work_j;
-  if (config_.max_energy_j) inflow_j = std::max(0.0, std::min(inflow_j, *config_.max_energy_j - level_j_));
-  level_j_ += inflow_j;
-  refilled_j_ += inflow_j;
-  return -inflow_j;
+  // Negative actuator work: what the refill rule accepts flows back into the tank.
+  const double inflow_j = accepted_refill_j(config_, level_j_, -work_j);
+  if (inflow_j == 0.0) return 0.0;
+  const double booked_j = books_.refill(inflow_j);
+  level_j_ = config_.initial_energy_j + books_.change_j();
+  return -booked_j;
 }
 
 void EnergyTank::reset() {
   level_j_ = config_.initial_energy_j;
-  spent_j_ = 0.0;
-  refilled_j_ = 0.0;
+  books_.reset();
 }
 
 }  // namespace etank::tank

@@ -18,10 +18,28 @@
 //
 // Overshoot: the gate acts at the start of an interval, so the interval in which depletion happens may
 // take the level below ε (even below zero) by at most that interval's energy. The level is not clamped:
-// level = e0 − spent + refilled holds exactly at every step, which is what the passivity check relies on.
+// level = e0 − spent + refilled holds at every step, which is what the passivity check relies on. The books
+// are exact (tank/energy_books.hpp): integer quanta, so the identity has no rounding at all, and the level's
+// change since e0 (level_change_j(), what a passivity check should add to the plant's energy) is as exact at
+// e0 = 1e12 J as at 1 J; level() itself is e0 + level_change_j(), rounded once.
+//
+// Beyond the paper (all off by default, so the default tank is the paper's tank bit for bit):
+//   smooth gating   w̄ = σ(e)·w with σ falling from 1 to 0 through the band [ε, ε + b], linear or cosine;
+//                   b = 0 is the hard switch exactly (tank/gate_shaping.hpp)
+//   power limit     at most P_max·T predicted to leave per interval of length T; the factor is chosen from
+//                   the velocity at the interval's start, and the bound it gives is stated in
+//                   tank/gate_shaping.hpp
+//   refill rules    (exact rule) refills from dissipation are accepted whole while the level at the
+//                   interval's start is below refill_stop_j and refused whole at or above it (the
+//                   σ-switch of tank-based UAV and QP controllers); what is accepted is then saturated at
+//                   e_max: inflow = min(offered, e_max − level), so the level never exceeds e_max.
+// Several ports sharing one level: tank/multi_port_tank.hpp.
 #include <optional>
 #include <span>
 #include <string_view>
+
+#include "tank/energy_books.hpp"
+#include "tank/gate_shaping.hpp"
 
 namespace etank::tank {
 
@@ -39,20 +57,42 @@ struct TankConfig {
   double threshold_j = 0.0;              // ε [J], finite, >= 0
   UpdateRule rule = UpdateRule::no_refill;
   std::optional<double> max_energy_j;    // e_max [J]: saturation of refills; exact rule only, >= e0
+  double smooth_band_j = 0.0;            // b [J], finite, >= 0: the torque fades out over [ε, ε + b]
+  GateProfile smooth_profile = GateProfile::cosine;
+  std::optional<double> power_limit_w;   // P_max [W], finite, > 0: the gate then needs the joint velocity
+  std::optional<double> refill_stop_j;   // refills stop at or above this level [J]; exact rule only,
+                                         // > ε and <= e_max if both are set
 };
 
 // Throws std::invalid_argument with a message naming the field and its value when the config is unusable:
 // negative or non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with
-// the no_refill rule (where the level can never rise, so a bound would be meaningless).
+// the no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
+// non-finite band, a power limit that is not a finite positive power, a refill stop with the no_refill rule,
+// at or below ε, or above e_max.
 void validate(const TankConfig& config);
+
+// The refill rule above: of offered_j >= 0 [J] coming back through the ports with the tank at level_j at the
+// interval's start, what the tank accepts [J] (0 for no_refill).
+double accepted_refill_j(const TankConfig& config, double level_j, double offered_j);
 
 class EnergyTank {
  public:
   explicit EnergyTank(const TankConfig& config);  // validates
 
-  // eq:tanksCheck. Writes w̄ into w_bar (w while level > ε, zeros once level <= ε) and returns whether the
-  // torque passed. w and w_bar may alias. Throws std::invalid_argument on size mismatch or non-finite w.
+  // eq:tanksCheck, smoothed over the band if b > 0. Writes w̄ = σ(e)·w into w_bar (w itself while the level
+  // is above the band, zeros once level <= ε) and returns whether any torque passed (σ > 0). w and w_bar may
+  // alias. Throws std::invalid_argument on size mismatch or non-finite w, std::logic_error if a power limit
+  // is configured (it needs the velocity: use the overload below).
   bool gate(std::span<const double> w, std::span<double> w_bar) const;
+  // The same with the power limit applied for the interval ahead: w̄ = α·w, α = gate_factor(w, qdot).
+  // qdot: joint velocities at the interval's start [rad/s or m/s]. Without a limit it equals gate(w, w_bar).
+  bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
+
+  // σ(e) of the current level (no power limit), and α (with it, if configured): what gate() multiplies by.
+  // For callers that scale something else than the torque itself (a controller's set-points, actuator
+  // controls). The two-argument form checks sizes and finiteness as gate() does.
+  double gate_factor() const;
+  double gate_factor(std::span<const double> w, std::span<const double> qdot) const;
 
   // Accounts one interval in which the torque w [N·m] was held constant while the joints moved from
   // q_before to q_after. Returns the energy that left the tank in this interval [J] (negative for an
@@ -64,9 +104,11 @@ class EnergyTank {
   // mj_differentiatePos, which handles quaternion joints).
   double update_with_displacement(std::span<const double> w, std::span<const double> displacement);
 
-  double level() const { return level_j_; }       // e_k [J]
-  double spent() const { return spent_j_; }       // ê_k [J]: sum of the energy that left the tank
-  double refilled() const { return refilled_j_; } // sum of accepted refills [J] (always 0 for no_refill)
+  double level() const { return level_j_; }               // e_k [J]
+  double level_change_j() const { return books_.change_j(); }  // e_k − e0 [J], exact books (no e0 in it)
+  double spent() const { return books_.spent_j(); }       // ê_k [J]: sum of the energy that left the tank
+  double refilled() const { return books_.refilled_j(); } // sum of accepted refills [J] (0 for no_refill)
+  const EnergyBooks& books() const { return books_; }
   bool depleted() const { return level_j_ <= config_.threshold_j; }
   const TankConfig& config() const { return config_; }
 
@@ -77,9 +119,8 @@ class EnergyTank {
   double account(double power_work_j);  // applies the update rule to wᵀΔq
 
   TankConfig config_;
-  double level_j_;
-  double spent_j_ = 0.0;
-  double refilled_j_ = 0.0;
+  EnergyBooks books_;
+  double level_j_;  // e0 + books_.change_j(), kept for the gate
 };
 
 }  // namespace etank::tank

@@ -1,0 +1,45 @@
+#pragma once
+// How much of the commanded torque a tank lets through, as one factor α ∈ [0, 1] with w̄ = α·w:
+// the product of the level's gate σ(e) and the power limit's share. Pure functions, no state, no allocation.
+//
+// Level gate σ(e), ε the threshold and b the band width [J]:
+//   e <= ε           σ = 0   (depleted: eq:tanksCheck's side at equality, the one that keeps passivity)
+//   e >= ε + b       σ = 1
+//   in between       linear  σ = (e − ε) / b
+//                    cosine  σ = ½(1 − cos(π (e − ε) / b))   (zero slope at both ends: no kink in w̄)
+// With b = 0 the band is empty: σ = 1 while e > ε, else 0 — the paper's hard switch (eq:tanksCheck).
+//
+// Power limit, P_max [W] over the interval ahead of length T [s]. The energy that will leave through the
+// port, w̄ᵀΔq, is known only at the interval's end. The factor is chosen at its start from the outflow
+// predicted with the joint velocity q̇ held over the interval, Δq ≈ q̇ T:
+//   α = σ                             if wᵀq̇ <= P_max / σ (in particular if wᵀq̇ <= 0)
+//   α = P_max / (wᵀq̇)                 otherwise — the one factor that makes the predicted outflow α T wᵀq̇
+//                                      equal P_max T.
+// Bound this gives a sampled controller holding w̄ constant over the interval (the tank's exactness case):
+//   w̄ᵀΔq − P_max T  <=  w̄ᵀ(Δq − q̇ T)  <=  ‖w̄‖ · ‖Δq − q̇ T‖  <=  ½ ‖w̄‖ a_max T²,
+// a_max the largest joint acceleration norm inside the interval: exact when the velocity is constant, and
+// otherwise exceeded by a term of second order in T (tests/tank/tank_variants_test.cpp checks it on a
+// destabilised mass–spring–damper).
+#include <span>
+#include <string_view>
+
+namespace etank::tank {
+
+enum class GateProfile { linear, cosine };
+
+std::string_view to_string(GateProfile profile);
+// Parses "linear" or "cosine"; throws std::invalid_argument naming the accepted values.
+GateProfile parse_gate_profile(std::string_view text);
+
+// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config).
+double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile);
+
+// α above from σ, the commanded torque w and the velocity q̇ at the interval's start. max_power_w > 0.
+double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
+                            double max_power_w);
+
+// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
+// gate is then the hard gate bit for bit. w and w_bar may alias; sizes are the caller's to check.
+void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar);
+
+}  // namespace etank::tank

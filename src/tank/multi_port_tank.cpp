@@ -1,0 +1,169 @@
+#include "tank/multi_port_tank.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace etank::tank {
+namespace {
+
+[[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
+
+double dot(std::span<const double> a, std::span<const double> b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+}  // namespace
+
+MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports)
+    : config_(shared), level_j_(shared.initial_energy_j) {
+  validate(config_);
+  if (ports.empty()) fail("multi-port tank: needs at least one port");
+  ports_.reserve(ports.size());
+  for (auto& port : ports) {
+    if (port.name.empty()) fail("multi-port tank: a port has an empty name");
+    for (const auto& earlier : ports_) {
+      if (earlier.config.name == port.name) fail("multi-port tank: port '" + port.name + "' is named twice");
+    }
+    if (port.dofs == 0) fail("multi-port tank: port '" + port.name + "' has 0 dofs");
+    if (port.power_limit_w && !(std::isfinite(*port.power_limit_w) && *port.power_limit_w > 0.0)) {
+      fail("multi-port tank: port '" + port.name + "' power_limit_w = " + std::to_string(*port.power_limit_w) +
+           ": must be a finite power > 0 W");
+    }
+    Port entry;
+    entry.first = dofs_;
+    dofs_ += port.dofs;
+    entry.config = std::move(port);
+    ports_.push_back(std::move(entry));
+  }
+}
+
+std::size_t MultiPortTank::port_index(std::string_view name) const {
+  std::string known;
+  for (std::size_t i = 0; i < ports_.size(); ++i) {
+    if (ports_[i].config.name == name) return i;
+    known += (i ? ", " : "") + ports_[i].config.name;
+  }
+  fail("multi-port tank: no port '" + std::string(name) + "' (ports: " + known + ")");
+}
+
+void MultiPortTank::require_dofs(std::size_t size, const char* what) const {
+  if (size != dofs_) {
+    fail(std::string("multi-port tank: ") + what + " has " + std::to_string(size) + " entries, the ports have " +
+         std::to_string(dofs_));
+  }
+}
+
+double MultiPortTank::gate_factor() const {
+  return level_gate_factor(level_j_, config_.threshold_j, config_.smooth_band_j, config_.smooth_profile);
+}
+
+bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) const {
+  bool limited = config_.power_limit_w.has_value();
+  for (const auto& port : ports_) limited = limited || port.config.power_limit_w.has_value();
+  if (limited) {
+    throw std::logic_error("multi-port tank: a power limit needs the joint velocity: call gate(w, qdot, w_bar)");
+  }
+  require_dofs(w.size(), "torque");
+  require_dofs(w_bar.size(), "gated torque");
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (!std::isfinite(w[i])) fail("multi-port tank: torque[" + std::to_string(i) + "] is not finite");
+  }
+  const double factor = gate_factor();
+  scale_torque(factor, w, w_bar);
+  return factor > 0.0;
+}
+
+double MultiPortTank::port_factor(const Port& port, double level_factor, std::span<const double> w,
+                                  std::span<const double> qdot, double& predicted_power_w) const {
+  const auto w_p = w.subspan(port.first, port.config.dofs);
+  const auto qdot_p = qdot.subspan(port.first, port.config.dofs);
+  const double factor = port.config.power_limit_w && level_factor > 0.0
+                            ? power_limited_factor(level_factor, w_p, qdot_p, *port.config.power_limit_w)
+                            : level_factor;
+  predicted_power_w = std::max(0.0, factor * dot(w_p, qdot_p));
+  return factor;
+}
+
+bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
+  require_dofs(w.size(), "torque");
+  require_dofs(qdot.size(), "joint velocity");
+  require_dofs(w_bar.size(), "gated torque");
+  const double level_factor = gate_factor();
+  // Pass 1: the ports' own factors and the total outflow they predict; pass 2 scales. No storage per port.
+  double total_power_w = 0.0;
+  for (const auto& port : ports_) {
+    double power_w = 0.0;
+    port_factor(port, level_factor, w, qdot, power_w);
+    total_power_w += power_w;
+  }
+  if (!std::isfinite(total_power_w)) {
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (!std::isfinite(w[i]) || !std::isfinite(qdot[i])) {
+        fail("multi-port tank: torque or joint velocity [" + std::to_string(i) + "] is not finite");
+      }
+    }
+    fail("multi-port tank: predicted power overflows");
+  }
+  const double total_share = config_.power_limit_w && total_power_w > *config_.power_limit_w
+                                 ? *config_.power_limit_w / total_power_w
+                                 : 1.0;
+  bool passed = false;
+  for (const auto& port : ports_) {
+    double power_w = 0.0;
+    const double factor = port_factor(port, level_factor, w, qdot, power_w) * total_share;
+    scale_torque(factor, w.subspan(port.first, port.config.dofs), w_bar.subspan(port.first, port.config.dofs));
+    passed = passed || factor > 0.0;
+  }
+  return passed;
+}
+
+double MultiPortTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
+  require_dofs(w.size(), "torque");
+  require_dofs(displacement.size(), "displacement");
+  double net_j = 0.0;
+  double offered_j = 0.0;
+  // Outflows first, port by port.
+  for (auto& port : ports_) {
+    const double work_j = dot(w.subspan(port.first, port.config.dofs),
+                              displacement.subspan(port.first, port.config.dofs));
+    if (!std::isfinite(work_j)) {
+      fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
+    }
+    if (work_j >= 0.0) {
+      const double booked_j = port.books.draw(work_j);
+      books_.draw(work_j);  // same rounding: the ports' books add up to the tank's exactly
+      net_j += booked_j;
+    } else {
+      offered_j -= work_j;
+    }
+  }
+  level_j_ = config_.initial_energy_j + books_.change_j();
+  if (offered_j == 0.0) return net_j;
+  // Then what comes back: the shared rule decides on the total, credited in port order.
+  double accepted_j = accepted_refill_j(config_, level_j_, offered_j);
+  for (auto& port : ports_) {
+    if (accepted_j <= 0.0) break;
+    const double work_j = dot(w.subspan(port.first, port.config.dofs),
+                              displacement.subspan(port.first, port.config.dofs));
+    if (work_j >= 0.0) continue;
+    const double inflow_j = std::min(-work_j, accepted_j);
+    accepted_j -= inflow_j;
+    const double booked_j = port.books.refill(inflow_j);
+    books_.refill(inflow_j);
+    net_j -= booked_j;
+  }
+  level_j_ = config_.initial_energy_j + books_.change_j();
+  return net_j;
+}
+
+void MultiPortTank::reset() {
+  level_j_ = config_.initial_energy_j;
+  books_.reset();
+  for (auto& port : ports_) port.books.reset();
+}
+
+}  // namespace etank::tank
