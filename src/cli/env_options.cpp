@@ -55,6 +55,22 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
     command.add_option(
         "--tank-max", options.tank_max_j,
         described("Saturation of refills e_max [J] (exact rule only; default: none)", set, "tank.max_energy_j"));
+    with_default(command.add_option("--tank-smooth-band", options.tank_smooth_band_j,
+                                    described("Width b of the band [ε, ε+b] over which the gate fades the torque "
+                                              "out [J]; 0 = the hard switch",
+                                              set, "tank.smooth_band_j")),
+                 set);
+    with_default(command.add_option("--tank-smooth-profile", options.tank_smooth_profile,
+                                    described("Shape of the fade over the band: cosine or linear", set,
+                                              "tank.smooth_profile")),
+                 set);
+    command.add_option("--tank-power-limit", options.tank_power_limit_w,
+                       described("Largest power the gate lets out of the tank, P_max [W] (predicted per physics "
+                                 "step; default: none)",
+                                 set, "tank.power_limit_w"));
+    command.add_option("--tank-refill-stop", options.tank_refill_stop_j,
+                       described("Level at or above which refills are refused [J] (exact rule only; default: none)",
+                                 set, "tank.refill_stop_j"));
   }
   command.add_option("--force", options.force,
                      described("Constant external force on a body, world frame [N], from agent step STEP on: "
@@ -87,9 +103,19 @@ stack::EnvConfig to_env_config(const EnvOptions& options) {
   config.tank.threshold_j = options.tank_threshold_j;
   config.tank.max_energy_j = options.tank_max_j;
   try {
+    config.tank.smooth_profile = tank::parse_gate_profile(options.tank_smooth_profile);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(fmt::format("--tank-smooth-profile: {}", error.what()));
+  }
+  config.tank.smooth_band_j = options.tank_smooth_band_j;
+  config.tank.power_limit_w = options.tank_power_limit_w;
+  config.tank.refill_stop_j = options.tank_refill_stop_j;
+  try {
     tank::validate(config.tank);
   } catch (const std::invalid_argument& error) {
-    throw UserError(fmt::format("--tank-init/--tank-threshold/--tank-max: {}", error.what()));
+    throw UserError(fmt::format(
+        "--tank-init/--tank-threshold/--tank-max/--tank-smooth-band/--tank-power-limit/--tank-refill-stop: {}",
+        error.what()));
   }
   if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
   if (options.periodic_force) config.periodic_force = wrappers::parse_periodic_force(*options.periodic_force);
@@ -110,6 +136,12 @@ nlohmann::json to_json(const EnvOptions& options) {
       {"passivity_tol_j", options.passivity_tolerance_j},
   };
   json["tank_max_j"] = options.tank_max_j ? nlohmann::json(*options.tank_max_j) : nlohmann::json(nullptr);
+  json["tank_smooth_band_j"] = options.tank_smooth_band_j;
+  json["tank_smooth_profile"] = options.tank_smooth_profile;
+  json["tank_power_limit_w"] =
+      options.tank_power_limit_w ? nlohmann::json(*options.tank_power_limit_w) : nlohmann::json(nullptr);
+  json["tank_refill_stop_j"] =
+      options.tank_refill_stop_j ? nlohmann::json(*options.tank_refill_stop_j) : nlohmann::json(nullptr);
   json["force"] = options.force ? nlohmann::json(*options.force) : nlohmann::json(nullptr);
   json["force_periodic"] = options.periodic_force ? nlohmann::json(*options.periodic_force) : nlohmann::json(nullptr);
   return json;

@@ -1,7 +1,8 @@
 #pragma once
 // The environment flags shared by the commands that run an environment (evaluate, train, task-energy):
 //   --env NAME  --tank off|inference|extended_termination|extended_state  --tank-init E  --tank-threshold EPS
-//   --tank-rule no_refill|exact  --tank-max E  --force BODY:FX,FY,FZ[@STEP]  --passivity-tol J
+//   --tank-rule no_refill|exact  --tank-max E  --tank-smooth-band B  --tank-smooth-profile cosine|linear
+//   --tank-power-limit P  --tank-refill-stop E  --force BODY:FX,FY,FZ[@STEP]  --passivity-tol J
 // Values are checked when converted (to_env_config), so every mistake is one UserError line naming the flag.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,10 @@ struct EnvOptions {
   double tank_threshold_j = 0.0;
   std::string tank_rule = "no_refill";
   std::optional<double> tank_max_j;
+  double tank_smooth_band_j = 0.0;
+  std::string tank_smooth_profile = "cosine";
+  std::optional<double> tank_power_limit_w;
+  std::optional<double> tank_refill_stop_j;
   std::optional<std::string> force;
   std::optional<std::string> periodic_force;
   double passivity_tolerance_j = 1e-6;

@@ -50,6 +50,10 @@ const std::vector<std::string> kSettingFlags = {"--config",
                                                 "--tank-threshold",
                                                 "--tank-rule",
                                                 "--tank-max",
+                                                "--tank-smooth-band",
+                                                "--tank-smooth-profile",
+                                                "--tank-power-limit",
+                                                "--tank-refill-stop",
                                                 "--force",
                                                 "--force-periodic",
                                                 "--passivity-tol",
@@ -108,6 +112,10 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   if (given(command, "--tank-threshold")) c.tank.threshold_j = o.env.tank_threshold_j;
   if (given(command, "--tank-rule")) c.tank.rule = flags.tank.rule;
   if (given(command, "--tank-max")) c.tank.max_energy_j = o.env.tank_max_j;
+  if (given(command, "--tank-smooth-band")) c.tank.smooth_band_j = flags.tank.smooth_band_j;
+  if (given(command, "--tank-smooth-profile")) c.tank.smooth_profile = flags.tank.smooth_profile;
+  if (given(command, "--tank-power-limit")) c.tank.power_limit_w = flags.tank.power_limit_w;
+  if (given(command, "--tank-refill-stop")) c.tank.refill_stop_j = flags.tank.refill_stop_j;
   config::validate(c);
   return c;
 }

@@ -34,6 +34,10 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("threshold_j", c.tank.threshold_j);
   v.field("rule", c.tank.rule);
   v.field("max_energy_j", c.tank.max_energy_j);
+  v.field("smooth_band_j", c.tank.smooth_band_j);
+  v.field("smooth_profile", c.tank.smooth_profile);
+  v.field("power_limit_w", c.tank.power_limit_w);
+  v.field("refill_stop_j", c.tank.refill_stop_j);
   v.section("sac");
   v.field("learner", c.sac.learner);
   v.field("actor_lr", c.sac.actor_lr);
@@ -130,6 +134,10 @@ NameTable<tank::TankMode, tank::kTankModes.size()> names_table(tank::TankMode) {
 NameTable<tank::UpdateRule, 2> names_table(tank::UpdateRule) {
   return {{{tank::UpdateRule::no_refill, tank::to_string(tank::UpdateRule::no_refill)},
            {tank::UpdateRule::exact, tank::to_string(tank::UpdateRule::exact)}}};
+}
+NameTable<tank::GateProfile, 2> names_table(tank::GateProfile) {
+  return {{{tank::GateProfile::cosine, tank::to_string(tank::GateProfile::cosine)},
+           {tank::GateProfile::linear, tank::to_string(tank::GateProfile::linear)}}};
 }
 
 template <class E>
@@ -389,6 +397,19 @@ void validate(const TrainConfig& c) {
       range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "is only meaningful with tank.rule = exact");
     if (!(std::isfinite(*c.tank.max_energy_j) && *c.tank.max_energy_j >= c.tank.initial_energy_j))
       range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "must be finite and >= tank.initial_energy_j");
+  }
+  if (!(std::isfinite(c.tank.smooth_band_j) && c.tank.smooth_band_j >= 0.0))
+    range_error("tank.smooth_band_j", number_text(c.tank.smooth_band_j), "must be a finite number >= 0");
+  if (c.tank.power_limit_w && !(std::isfinite(*c.tank.power_limit_w) && *c.tank.power_limit_w > 0.0))
+    range_error("tank.power_limit_w", number_text(*c.tank.power_limit_w), "must be a finite number > 0");
+  if (c.tank.refill_stop_j) {
+    const double stop = *c.tank.refill_stop_j;
+    if (c.tank.rule != tank::UpdateRule::exact)
+      range_error("tank.refill_stop_j", number_text(stop), "is only meaningful with tank.rule = exact");
+    if (!(std::isfinite(stop) && stop > c.tank.threshold_j))
+      range_error("tank.refill_stop_j", number_text(stop), "must be finite and > tank.threshold_j");
+    if (c.tank.max_energy_j && stop > *c.tank.max_energy_j)
+      range_error("tank.refill_stop_j", number_text(stop), "must be <= tank.max_energy_j");
   }
 
   require_positive("sac.actor_lr", c.sac.actor_lr);

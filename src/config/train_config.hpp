@@ -43,13 +43,18 @@ struct EnvSection {
   double passivity_tolerance_j = 1e-6;        // a step with a passivity residual above this is a violation
 };
 
-// Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max).
+// Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max,
+// --tank-smooth-band, --tank-smooth-profile, --tank-power-limit, --tank-refill-stop).
 struct TankSection {
   tank::TankMode mode = tank::TankMode::off;
   double initial_energy_j = 1e6;              // e0 [J]; with mode off the tank only measures ê_k
   double threshold_j = 0.0;                   // ε [J]
   tank::UpdateRule rule = tank::UpdateRule::no_refill;
   std::optional<double> max_energy_j;         // e_max [J], exact rule only
+  double smooth_band_j = 0.0;                 // b [J]: torque fades out over [ε, ε + b]; 0 = hard switch
+  tank::GateProfile smooth_profile = tank::GateProfile::cosine;
+  std::optional<double> power_limit_w;        // P_max [W]: outflow per physics step <= P_max·T (predicted)
+  std::optional<double> refill_stop_j;        // refills refused at or above this level [J], exact rule only
 };
 
 struct SacSection {

@@ -79,8 +79,10 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
   body_com_start_.resize(3 * model_->nbody);
   body_quat_start_.resize(4 * model_->nbody);
   displacement_.resize(model_->nv);
-  for (auto* buffer : {&substep_dq_, &substep_tau_, &tau_sum_, &tau_mean_, &q_, &qdot_})
+  for (auto* buffer : {&substep_dq_, &substep_tau_, &gate_tau_, &gate_qdot_, &tau_sum_, &tau_mean_, &q_, &qdot_})
     buffer->resize(joints);
+  shaped_gate_ = gate_enabled_ && (options.tank.smooth_band_j > 0.0 || options.tank.power_limit_w.has_value());
+  if (shaped_gate_) check_shaped_gate_actuators();
   observation_.resize(spec_.observation_size);
   metrics_.resize(spec_.metric_names.size());
 }
@@ -109,9 +111,23 @@ void MujocoEnv::collect_accounted_joints() {
                       actuator_name(*model_, a)));
     }
     const int dof = model_->jnt_dofadr[joint];
-    if (std::find(accounted_dofs_.begin(), accounted_dofs_.end(), dof) == accounted_dofs_.end()) {
+    const auto found = std::find(accounted_dofs_.begin(), accounted_dofs_.end(), dof);
+    actuator_joint_.push_back(static_cast<int>(found - accounted_dofs_.begin()));
+    if (found == accounted_dofs_.end()) {
       accounted_dofs_.push_back(dof);
       accounted_qpos_.push_back(model_->jnt_qposadr[joint]);
+    }
+  }
+}
+
+// A scaling gate needs the torque as a linear function of the control: a fixed gain (motors).
+void MujocoEnv::check_shaped_gate_actuators() const {
+  for (int a = 0; a < model_->nu; ++a) {
+    if (model_->actuator_gaintype[a] != mjGAIN_FIXED || model_->actuator_gainprm[a * mjNGAIN] == 0.0) {
+      throw UserError(
+          fmt::format("actuator '{}' has no fixed non-zero gain: a smooth tank band or power limit scales "
+                      "the torque through the control, which needs torque = gain · control (use a motor)",
+                      actuator_name(*model_, a)));
     }
   }
 }
@@ -141,7 +157,7 @@ core::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   mj_forward(model_.get(), data_.get());
   tank_.reset();
   monitor_.reset();
-  storage_j_ = mechanical_energy_j() + tank_.level();
+  storage_j_ = mechanical_energy_j() + tank_.level_change_j();
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   std::fill(tau_mean_.begin(), tau_mean_.end(), 0.0);
   observe(*data_, observation_);
@@ -165,7 +181,8 @@ core::StepResult MujocoEnv::step(std::span<const double> action) {
   check_simulation_healthy();
   for (std::size_t i = 0; i < tau_sum_.size(); ++i) tau_mean_[i] = tau_sum_[i] / substeps_;
 
-  const double storage_after_j = mechanical_energy_j() + tank_.level();
+  // e_k − e0 rather than e_k: the constant e0 cancels in r_k, and its rounding (2⁻¹³ J at 1e12 J) would not.
+  const double storage_after_j = mechanical_energy_j() + tank_.level_change_j();
   const double residual_j = monitor_.record(storage_j_, storage_after_j, port_work_j);
   storage_j_ = storage_after_j;
 
@@ -183,7 +200,7 @@ core::StepResult MujocoEnv::step(std::span<const double> action) {
 void MujocoEnv::run_substep(std::span<const double> action) {
   std::span<double> ctrl(data_->ctrl, model_->nu);
   transducer_->compute_controls(*model_, *data_, action, ctrl);
-  if (gate_enabled_) tank_.gate(ctrl, ctrl);
+  if (gate_enabled_) gate_controls(ctrl);
   save_substep_start();
   integrate_substep();
 
@@ -194,6 +211,34 @@ void MujocoEnv::run_substep(std::span<const double> action) {
   }
   substep_delta_e_j_ = tank_.update_with_displacement(substep_tau_, substep_dq_);
   substep_port_work_j_ = substep_port_work_j();
+}
+
+void MujocoEnv::gate_controls(std::span<double> ctrl) {
+  if (!shaped_gate_) {
+    tank_.gate(ctrl, ctrl);  // the paper's switch: all or nothing, bit for bit as it always was
+    return;
+  }
+  // MuJoCo clamps the control (ctrlrange) and the force (forcerange) after the gate, which would undo the
+  // scaling of a saturated control. So each control is first replaced by the one that gives the same force
+  // with nothing clamped; the torque it applies to its joint is gear · gain · control, and scaling the
+  // control by α scales the joint torque by α exactly.
+  std::fill(gate_tau_.begin(), gate_tau_.end(), 0.0);
+  for (int a = 0; a < model_->nu; ++a) {
+    const double gain = model_->actuator_gainprm[a * mjNGAIN];
+    double control = ctrl[a];
+    if (model_->actuator_ctrllimited[a]) {
+      control = std::clamp(control, model_->actuator_ctrlrange[2 * a], model_->actuator_ctrlrange[2 * a + 1]);
+    }
+    double force = gain * control;
+    if (model_->actuator_forcelimited[a]) {
+      force = std::clamp(force, model_->actuator_forcerange[2 * a], model_->actuator_forcerange[2 * a + 1]);
+    }
+    ctrl[a] = force / gain;
+    gate_tau_[actuator_joint_[a]] += model_->actuator_gear[6 * a] * force;
+  }
+  for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) gate_qdot_[i] = data_->qvel[accounted_dofs_[i]];
+  const double factor = tank_.gate_factor(gate_tau_, gate_qdot_);
+  for (double& control : ctrl) control *= factor;
 }
 
 void MujocoEnv::save_substep_start() {

@@ -9,7 +9,8 @@
 //       (qfrc_actuator: gear and force limits included) and the displacement over that same substep
 //     port work W of the external wrenches (xfrc_applied) over the substep
 //   observation, reward, metrics, mechanical energy E (MuJoCo's potential + kinetic), passivity residual
-//     r_k = (E_{k+1} + e_{k+1}) − (E_k + e_k) − W_k  (eq:passivityEnvDisc)
+//     r_k = (E_{k+1} + e_{k+1}) − (E_k + e_k) − W_k  (eq:passivityEnvDisc), with e_k − e0 from the tank's
+//     exact books, so r_k does not carry the rounding of a level near a large e0
 //
 // The tank lives here, so ê is measured even without gating (--tank off, the way e* is estimated); it is
 // reset to e0 at every reset(). A task (envs/pendulum.cpp, envs/door.cpp) only says what is special to it:
@@ -97,6 +98,8 @@ class MujocoEnv : public core::Env {
   void read_applied_torque();
   void check_action(std::span<const double> action) const;
   void run_substep(std::span<const double> action);
+  void gate_controls(std::span<double> ctrl);  // the tank's factor applied to the actuator controls
+  void check_shaped_gate_actuators() const;
   void integrate_substep();  // leaves MuJoCo's position/velocity stages computed for the new state
   double substep_port_work_j() const;
   void save_substep_start();
@@ -115,6 +118,8 @@ class MujocoEnv : public core::Env {
 
   std::vector<int> accounted_dofs_;   // dof index of each accounted joint
   std::vector<int> accounted_qpos_;   // qpos index of each accounted joint
+  std::vector<int> actuator_joint_;   // index in accounted_dofs_ of each actuator's joint
+  bool shaped_gate_ = false;          // smooth band or power limit: the gate scales rather than switches
   std::vector<int> wrenched_bodies_;  // bodies with a non-zero xfrc_applied (capacity nbody)
   double storage_j_ = 0.0;            // 𝓔_k = E_k + e_k at the start of the current step
 
@@ -125,6 +130,8 @@ class MujocoEnv : public core::Env {
   std::vector<double> displacement_;     // nv, over the substep
   std::vector<double> substep_dq_;       // accounted joints
   std::vector<double> substep_tau_;      // accounted joints [N·m or N]
+  std::vector<double> gate_tau_;         // accounted joints: torque the controls would apply, before the gate
+  std::vector<double> gate_qdot_;        // accounted joints: velocity at the substep's start
   std::vector<double> tau_sum_;
   std::vector<double> tau_mean_;
   std::vector<double> q_;

@@ -13,6 +13,8 @@
 // came back). Any double energy >= 2⁻¹² J converts without rounding (its last bit is worth >= 2⁻⁶⁴ J); a
 // smaller one is rounded by less than 2⁻⁶⁴ J ≈ 5.4e-20 J. Capacity: 2⁶² J in each book (std::overflow_error
 // beyond — unreachable for any physical system, but never silent).
+#include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace etank::tank {
@@ -23,13 +25,29 @@ class EnergyBooks {
   static constexpr double kQuantaPerJoule = 0x1p64;
 
   // Books an outflow of energy_j >= 0 [J] (rounded up to a whole quantum); returns the booked energy [J].
-  double draw(double energy_j);
+  // Throws std::overflow_error for a negative, non-finite or absurd (> 2⁶² J) energy.
+  double draw(double energy_j) {
+    double booked_j;
+    const Quanta q = quanta_of(energy_j, /*round_up=*/true, booked_j);
+    spent_ += q;
+    change_ -= q;
+    if (spent_ > kBookCapacity) overflow();
+    return booked_j;
+  }
   // Books an inflow of energy_j >= 0 [J] (rounded down); returns the booked energy [J].
-  double refill(double energy_j);
+  double refill(double energy_j) {
+    double booked_j;
+    const Quanta q = quanta_of(energy_j, /*round_up=*/false, booked_j);
+    refilled_ += q;
+    change_ += q;
+    if (refilled_ > kBookCapacity) overflow();
+    return booked_j;
+  }
 
+  // In joules, rounded to within one unit in the last place (exactly rounded below 0.5 J).
   double spent_j() const { return to_joules(spent_); }
   double refilled_j() const { return to_joules(refilled_); }
-  double change_j() const { return to_joules(change_); }  // refilled − spent, one rounding
+  double change_j() const { return to_joules(change_); }  // refilled − spent
 
   Quanta spent_quanta() const { return spent_; }
   Quanta refilled_quanta() const { return refilled_; }
@@ -37,9 +55,41 @@ class EnergyBooks {
 
   void reset() { spent_ = refilled_ = change_ = 0; }
 
-  static double to_joules(Quanta quanta) { return static_cast<double>(quanta) / kQuantaPerJoule; }
+  // Without the compiler's 128-bit conversions (library calls that would double the cost of a tank step).
+  static double to_joules(Quanta quanta) {
+    const auto low = static_cast<std::int64_t>(quanta);
+    if (low == quanta) return static_cast<double>(low) / kQuantaPerJoule;  // |quanta| < 2⁶³: one rounding
+    const auto high = static_cast<std::int64_t>(quanta >> 64);           // exact in a double below 2⁵³ J
+    const auto rest = static_cast<std::uint64_t>(quanta);                // quanta = high·2⁶⁴ + rest
+    return static_cast<double>(high) + static_cast<double>(rest) / kQuantaPerJoule;
+  }
 
  private:
+  static constexpr Quanta kBookCapacity = static_cast<Quanta>(1) << 126;  // 2⁶² J
+  [[noreturn]] static void overflow();
+  [[noreturn]] static void refuse(double energy_j);
+  // energy_j in quanta, rounded up or down; booked_j the same in joules (exact).
+  static Quanta quanta_of(double energy_j, bool round_up, double& booked_j) {
+    if (!(energy_j >= 0.0 && energy_j <= 0x1p62)) refuse(energy_j);
+    const double scaled = energy_j * kQuantaPerJoule;  // exact: a power of two
+    if (scaled < 0x1p63) {
+      // Truncation is floor for a non-negative value; one more quantum if rounding up lost a fraction.
+      // (std::ceil would be a library call on baseline x86-64.) Below 2⁵³ the integer is exact in a double;
+      // above, scaled is already an integer.
+      auto whole = static_cast<std::int64_t>(scaled);
+      if (round_up && static_cast<double>(whole) < scaled) ++whole;
+      booked_j = static_cast<double>(whole) / kQuantaPerJoule;
+      return whole;
+    }
+    const double whole = scaled;  // >= 2⁶³: an integer already
+    booked_j = energy_j;
+    // whole = mantissa · 2^shift with a 53-bit integer mantissa and shift >= 11 here.
+    const auto bits = std::bit_cast<std::uint64_t>(whole);
+    const int shift = static_cast<int>((bits >> 52) & 0x7ff) - 1075;
+    const std::uint64_t mantissa = (bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52);
+    return static_cast<Quanta>(mantissa) << shift;
+  }
+
   Quanta spent_ = 0;
   Quanta refilled_ = 0;
   Quanta change_ = 0;  // booked separately, not derived: the identity above checks the bookkeeping itself

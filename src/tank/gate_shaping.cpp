@@ -18,10 +18,7 @@ GateProfile parse_gate_profile(std::string_view text) {
                               "' (expected linear or cosine)");
 }
 
-double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
-  if (level_j <= threshold_j) return 0.0;
-  if (level_j >= threshold_j + band_j) return 1.0;  // band_j = 0: every level above ε
-  const double depth = (level_j - threshold_j) / band_j;  // in (0, 1)
+double band_profile(double depth, GateProfile profile) {
   if (profile == GateProfile::linear) return depth;
   return 0.5 * (1.0 - std::cos(std::numbers::pi * depth));
 }
@@ -32,16 +29,6 @@ double power_limited_factor(double level_factor, std::span<const double> w, std:
   for (std::size_t i = 0; i < w.size(); ++i) power_w += w[i] * qdot[i];
   if (power_w * level_factor <= max_power_w) return level_factor;
   return max_power_w / power_w;  // < level_factor, > 0
-}
-
-void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar) {
-  if (factor == 1.0) {
-    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = w[i];
-  } else if (factor == 0.0) {
-    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = 0.0;
-  } else {
-    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = factor * w[i];
-  }
 }
 
 }  // namespace etank::tank

@@ -31,8 +31,16 @@ std::string_view to_string(GateProfile profile);
 // Parses "linear" or "cosine"; throws std::invalid_argument naming the accepted values.
 GateProfile parse_gate_profile(std::string_view text);
 
-// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config).
-double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile);
+// The band's interior, (e − ε)/b ∈ (0, 1) → σ.
+double band_profile(double depth, GateProfile profile);
+
+// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config). Inline: it is on every
+// torque-loop tick.
+inline double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
+  if (level_j <= threshold_j) return 0.0;
+  if (level_j >= threshold_j + band_j) return 1.0;  // band_j = 0: every level above ε
+  return band_profile((level_j - threshold_j) / band_j, profile);
+}
 
 // α above from σ, the commanded torque w and the velocity q̇ at the interval's start. max_power_w > 0.
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
@@ -40,6 +48,14 @@ double power_limited_factor(double level_factor, std::span<const double> w, std:
 
 // w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
 // gate is then the hard gate bit for bit. w and w_bar may alias; sizes are the caller's to check.
-void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar);
+inline void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar) {
+  if (factor == 1.0) {
+    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = w[i];
+  } else if (factor == 0.0) {
+    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = 0.0;
+  } else {
+    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = factor * w[i];
+  }
+}
 
 }  // namespace etank::tank
