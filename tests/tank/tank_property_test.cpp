@@ -4,9 +4,13 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "tank/energy_tank.hpp"
+#include "tank/multi_port_tank.hpp"
 
 namespace etank::tank {
 namespace {
@@ -80,6 +84,192 @@ RC_GTEST_PROP(TankProperties, ExactRuleKeepsTheBookBalancedAndRespectsMaxEnergy,
     tank.update_with_displacement(step.torque_nm, step.displacement_rad);
     RC_ASSERT(tank.level() <= 12.0 + 1e-12);
     RC_ASSERT(std::abs(tank.level() - (10.0 - tank.spent() + tank.refilled())) <= 1e-9 * (1.0 + tank.spent()));
+  }
+}
+
+// ---- Every variant of issue 18, the same properties ----------------------------------------------------
+
+struct VelocityStep {
+  std::vector<double> torque_nm;
+  std::vector<double> velocity_rad_s;  // at the interval's start
+  std::vector<double> deviation_rad;   // Δq − q̇T: what the velocity does not predict
+};
+
+constexpr double kInterval = 0.01;  // T [s]
+
+rc::Gen<std::vector<VelocityStep>> velocity_trajectory(int dofs) {
+  const auto step = rc::gen::build<VelocityStep>(
+      rc::gen::set(&VelocityStep::torque_nm, rc::gen::container<std::vector<double>>(dofs, bounded(50.0))),
+      rc::gen::set(&VelocityStep::velocity_rad_s, rc::gen::container<std::vector<double>>(dofs, bounded(5.0))),
+      rc::gen::set(&VelocityStep::deviation_rad, rc::gen::container<std::vector<double>>(dofs, bounded(1e-3))));
+  return rc::gen::container<std::vector<VelocityStep>>(step);
+}
+
+// A random variant: band (0 or not), profile, power limit (or none), threshold.
+rc::Gen<TankConfig> variant_config() {
+  return rc::gen::apply(
+      [](int e0_cj, int eps_cj, int band_cj, bool cosine, int limit_w) {
+        TankConfig c;
+        c.threshold_j = eps_cj / 100.0;
+        c.initial_energy_j = c.threshold_j + e0_cj / 100.0;
+        c.smooth_band_j = band_cj / 100.0;
+        c.smooth_profile = cosine ? GateProfile::cosine : GateProfile::linear;
+        if (limit_w > 0) c.power_limit_w = static_cast<double>(limit_w);
+        return c;
+      },
+      rc::gen::inRange(1, 2000), rc::gen::inRange(0, 100), rc::gen::element(0, 0, 10, 50, 300),
+      rc::gen::arbitrary<bool>(), rc::gen::element(0, 0, 1, 20, 500));
+}
+
+double norm(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+RC_GTEST_PROP(TankVariantProperties, NoRefillBooksExactLevelFallsSpentRisesZeroAfterDepletionOutflowBounded, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  const TankConfig config = *variant_config();
+  const auto steps = *velocity_trajectory(dofs);
+  EnergyTank tank(config);
+  std::vector<double> gated(dofs), dq(dofs);
+  bool was_depleted = false;
+  for (const auto& step : steps) {
+    const double level_before = tank.level();
+    const double spent_before = tank.spent();
+    const bool open = tank.gate(step.torque_nm, step.velocity_rad_s, gated);
+    if (was_depleted) {
+      RC_ASSERT(!open);
+      for (double w : gated) RC_ASSERT(w == 0.0);
+    }
+    for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
+    const double outflow = tank.update_with_displacement(gated, dq);
+    RC_ASSERT(tank.level() <= level_before);
+    RC_ASSERT(tank.spent() >= spent_before);
+    const auto& books = tank.books();
+    RC_ASSERT(books.change_quanta() + books.spent_quanta() - books.refilled_quanta() == 0);
+    RC_ASSERT(books.refilled_quanta() == 0);
+    RC_ASSERT(tank.level() == config.initial_energy_j + tank.level_change_j());
+    if (config.power_limit_w) {
+      // gate_shaping.hpp: w̄ᵀΔq − P_max T <= ‖w̄‖ ‖Δq − q̇T‖ (plus the books' rounding up, < 1e-15 J here).
+      const double bound = *config.power_limit_w * kInterval + norm(gated) * norm(step.deviation_rad);
+      RC_ASSERT(outflow <= bound * (1.0 + 1e-12) + 1e-15);
+    }
+    was_depleted = was_depleted || tank.depleted();
+  }
+}
+
+RC_GTEST_PROP(TankVariantProperties, AZeroBandIsTheHardGateBitForBit, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  const double eps = *rc::gen::map(rc::gen::inRange(0, 100), [](int v) { return v / 100.0; });
+  const auto steps = *trajectory(dofs);
+  TankConfig config;
+  config.initial_energy_j = eps + 0.5;
+  config.threshold_j = eps;
+  config.smooth_band_j = 0.0;
+  config.smooth_profile = *rc::gen::element(GateProfile::linear, GateProfile::cosine);
+  EnergyTank tank(config);
+  std::vector<double> gated(dofs);
+  for (const auto& step : steps) {
+    const bool open = tank.gate(step.torque_nm, gated);
+    // The paper's gate, written out: w̄ = w if e > ε else 0.
+    const bool paper_open = tank.level() > eps;
+    RC_ASSERT(open == paper_open);
+    for (int i = 0; i < dofs; ++i) {
+      const double paper = paper_open ? step.torque_nm[i] : 0.0;
+      RC_ASSERT(std::memcmp(&gated[i], &paper, sizeof paper) == 0);
+    }
+    tank.update_with_displacement(gated, step.displacement_rad);
+  }
+}
+
+RC_GTEST_PROP(TankVariantProperties, RefillStopAndEmaxHoldAndTheBooksStayExact, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  const auto steps = *trajectory(dofs);
+  TankConfig config;
+  config.initial_energy_j = 10.0;
+  config.rule = UpdateRule::exact;
+  config.max_energy_j = 12.0;
+  config.refill_stop_j = *rc::gen::map(rc::gen::inRange(1, 120), [](int v) { return v / 10.0; });
+  EnergyTank tank(config);
+  for (const auto& step : steps) {
+    const double level_before = tank.level();
+    const double refilled_before = tank.refilled();
+    tank.update_with_displacement(step.torque_nm, step.displacement_rad);
+    if (level_before >= *config.refill_stop_j) RC_ASSERT(tank.refilled() == refilled_before);
+    RC_ASSERT(tank.level() <= 12.0 + 1e-12);
+    const auto& books = tank.books();
+    RC_ASSERT(books.change_quanta() + books.spent_quanta() - books.refilled_quanta() == 0);
+  }
+}
+
+RC_GTEST_PROP(TankVariantProperties, OnePortTankIsAnEnergyTankBitForBit, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  TankConfig config = *variant_config();
+  const bool exact = *rc::gen::arbitrary<bool>();
+  if (exact) {
+    config.rule = UpdateRule::exact;
+    config.max_energy_j = config.initial_energy_j + 1.0;
+  }
+  // The single tank's limit is the port's: the same factor, computed the same way.
+  const std::optional<double> limit = config.power_limit_w;
+  TankConfig shared = config;
+  shared.power_limit_w.reset();
+  const auto steps = *velocity_trajectory(dofs);
+  EnergyTank single(config);
+  MultiPortTank multi(shared, {{"all", static_cast<std::size_t>(dofs), limit}});
+  std::vector<double> a(dofs), b(dofs), dq(dofs);
+  for (const auto& step : steps) {
+    single.gate(step.torque_nm, step.velocity_rad_s, a);
+    multi.gate(step.torque_nm, step.velocity_rad_s, b);
+    RC_ASSERT(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+    for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
+    RC_ASSERT(single.update_with_displacement(a, dq) == multi.update_with_displacement(b, dq));
+    RC_ASSERT(single.level() == multi.level());
+    RC_ASSERT(single.books().spent_quanta() == multi.books().spent_quanta());
+    RC_ASSERT(single.books().refilled_quanta() == multi.books().refilled_quanta());
+  }
+}
+
+RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortIsBounded, ()) {
+  const int ports = *rc::gen::inRange(1, 4);
+  const int dofs_per_port = *rc::gen::inRange(1, 4);
+  TankConfig shared = *variant_config();
+  std::vector<TankPort> port_configs;
+  for (int p = 0; p < ports; ++p) {
+    port_configs.push_back({"port" + std::to_string(p), static_cast<std::size_t>(dofs_per_port),
+                            *rc::gen::element(std::optional<double>{}, std::optional<double>{5.0})});
+  }
+  MultiPortTank tank(shared, port_configs);
+  const int dofs = ports * dofs_per_port;
+  const auto steps = *velocity_trajectory(dofs);
+  std::vector<double> gated(dofs), dq(dofs);
+  bool was_depleted = false;
+  for (const auto& step : steps) {
+    const double level_before = tank.level();
+    std::vector<double> port_spent_before(ports);
+    for (int p = 0; p < ports; ++p) port_spent_before[p] = tank.port_spent(p);
+    tank.gate(step.torque_nm, step.velocity_rad_s, gated);
+    if (was_depleted) for (double w : gated) RC_ASSERT(w == 0.0);
+    for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
+    tank.update_with_displacement(gated, dq);
+    RC_ASSERT(tank.level() <= level_before);
+    EnergyBooks::Quanta port_sum = 0;
+    for (int p = 0; p < ports; ++p) {
+      RC_ASSERT(tank.port_spent(p) >= port_spent_before[p]);
+      port_sum += tank.port_books(p).spent_quanta();
+      if (port_configs[p].power_limit_w) {
+        std::vector<double> w_p(gated.begin() + p * dofs_per_port, gated.begin() + (p + 1) * dofs_per_port);
+        std::vector<double> d_p(step.deviation_rad.begin() + p * dofs_per_port,
+                                step.deviation_rad.begin() + (p + 1) * dofs_per_port);
+        const double bound = *port_configs[p].power_limit_w * kInterval + norm(w_p) * norm(d_p);
+        RC_ASSERT(tank.port_spent(p) - port_spent_before[p] <= bound * (1.0 + 1e-9) + 1e-12);
+      }
+    }
+    RC_ASSERT(port_sum == tank.books().spent_quanta());
+    const auto& books = tank.books();
+    RC_ASSERT(books.change_quanta() + books.spent_quanta() - books.refilled_quanta() == 0);
+    was_depleted = was_depleted || tank.depleted();
   }
 }
 
