@@ -1,17 +1,52 @@
-// ns per gate + update: the cost the tank adds to one torque-loop tick.
+// ns per gate + update: the cost the tank adds to one torque-loop tick, for each variant (issue 18).
+// Arg: DoF. Each tank stays in its common path: open (the paper, the power limit, the refill rule) or, for
+// the bands, inside the band (the profile is evaluated every tick) — a huge e0 with ε just below it.
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
 #include "tank/energy_tank.hpp"
+#include "tank/multi_port_tank.hpp"
 
 namespace {
 
+using etank::tank::GateProfile;
+using etank::tank::TankConfig;
+
+TankConfig paper() {
+  TankConfig config;
+  config.initial_energy_j = 1e300;  // stays open: the common path
+  return config;
+}
+
+TankConfig banded(GateProfile profile) {
+  TankConfig config;
+  config.initial_energy_j = 1e6;
+  config.threshold_j = 1e6 - 1e5;  // level stays inside [ε, ε + b] for the whole benchmark
+  config.smooth_band_j = 2e5;
+  config.smooth_profile = profile;
+  return config;
+}
+
+template <class Tank>
+void run(benchmark::State& state, Tank& tank, bool with_velocity) {
+  const auto dofs = static_cast<std::size_t>(state.range(0));
+  std::vector<double> w(dofs, 0.5), w_bar(dofs), qdot(dofs, 0.01), dq(dofs, 0.0001);
+  for (auto _ : state) {
+    if (with_velocity) {
+      tank.gate(w, qdot, w_bar);
+    } else {
+      tank.gate(w, w_bar);
+    }
+    benchmark::DoNotOptimize(tank.update_with_displacement(w_bar, dq));
+    benchmark::ClobberMemory();
+  }
+}
+
+// The paper's tank through update(q_before, q_after), as the bench measured before the variants.
 void BM_TankGateUpdate(benchmark::State& state) {
   const auto dofs = static_cast<std::size_t>(state.range(0));
-  etank::tank::TankConfig config;
-  config.initial_energy_j = 1e300;  // stays open: the common path
-  etank::tank::EnergyTank tank(config);
+  etank::tank::EnergyTank tank(paper());
   std::vector<double> w(dofs, 0.5), w_bar(dofs), q0(dofs, 0.1), q1(dofs, 0.1001);
   for (auto _ : state) {
     tank.gate(w, w_bar);
@@ -20,5 +55,44 @@ void BM_TankGateUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TankGateUpdate)->Arg(1)->Arg(7);
+
+void BM_TankVariant_HardGate(benchmark::State& state) {
+  etank::tank::EnergyTank tank(paper());
+  run(state, tank, false);
+}
+void BM_TankVariant_LinearBand(benchmark::State& state) {
+  etank::tank::EnergyTank tank(banded(GateProfile::linear));
+  run(state, tank, false);
+}
+void BM_TankVariant_CosineBand(benchmark::State& state) {
+  etank::tank::EnergyTank tank(banded(GateProfile::cosine));
+  run(state, tank, false);
+}
+void BM_TankVariant_PowerLimit(benchmark::State& state) {
+  TankConfig config = paper();
+  config.power_limit_w = 1e-3;  // active: wᵀq̇ = 0.005·DoF W
+  etank::tank::EnergyTank tank(config);
+  run(state, tank, true);
+}
+void BM_TankVariant_RefillStop(benchmark::State& state) {
+  TankConfig config = paper();
+  config.rule = etank::tank::UpdateRule::exact;
+  config.refill_stop_j = 2e300;
+  etank::tank::EnergyTank tank(config);
+  run(state, tank, false);
+}
+void BM_TankVariant_TwoPorts(benchmark::State& state) {  // arm (DoF − 1) + gripper (1), each limited
+  const auto dofs = static_cast<std::size_t>(state.range(0));
+  TankConfig config = paper();
+  config.power_limit_w = 1e-3;
+  etank::tank::MultiPortTank tank(config, {{"arm", dofs - 1, 1e-3}, {"gripper", 1, 1e-3}});
+  run(state, tank, true);
+}
+BENCHMARK(BM_TankVariant_HardGate)->Arg(7);
+BENCHMARK(BM_TankVariant_LinearBand)->Arg(7);
+BENCHMARK(BM_TankVariant_CosineBand)->Arg(7);
+BENCHMARK(BM_TankVariant_PowerLimit)->Arg(7);
+BENCHMARK(BM_TankVariant_RefillStop)->Arg(7);
+BENCHMARK(BM_TankVariant_TwoPorts)->Arg(7);
 
 }  // namespace

@@ -97,7 +97,10 @@ double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) 
   return offered_j;
 }
 
-EnergyTank::EnergyTank(const TankConfig& config) : config_(config), level_j_(config.initial_energy_j) {
+EnergyTank::EnergyTank(const TankConfig& config)
+    : config_(config),
+      level_gate_(config.threshold_j, config.smooth_band_j, config.smooth_profile),
+      level_j_(config.initial_energy_j) {
   validate(config_);
 }
 
@@ -111,7 +114,7 @@ void require_finite_torque(std::span<const double> w) {
 }  // namespace
 
 double EnergyTank::gate_factor() const {
-  return level_gate_factor(level_j_, config_.threshold_j, config_.smooth_band_j, config_.smooth_profile);
+  return level_gate_(level_j_);
 }
 
 double EnergyTank::gate_factor(std::span<const double> w, std::span<const double> qdot) const {

@@ -119,6 +119,7 @@ class EnergyTank {
   double account(double power_work_j);  // applies the update rule to wᵀΔq
 
   TankConfig config_;
+  LevelGate level_gate_;
   EnergyBooks books_;
   double level_j_;  // e0 + books_.change_j(), kept for the gate
 };

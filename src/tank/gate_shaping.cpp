@@ -23,6 +23,12 @@ double band_profile(double depth, GateProfile profile) {
   return 0.5 * (1.0 - std::cos(std::numbers::pi * depth));
 }
 
+double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
+  if (level_j <= threshold_j) return 0.0;
+  if (level_j >= threshold_j + band_j) return 1.0;
+  return band_profile((level_j - threshold_j) / band_j, profile);
+}
+
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
                             double max_power_w) {
   double power_w = 0.0;  // wᵀq̇: the power the ungated torque would draw at the interval's start

@@ -20,6 +20,7 @@
 // a_max the largest joint acceleration norm inside the interval: exact when the velocity is constant, and
 // otherwise exceeded by a term of second order in T (tests/tank/tank_variants_test.cpp checks it on a
 // destabilised mass–spring–damper).
+#include <algorithm>
 #include <span>
 #include <string_view>
 
@@ -34,13 +35,31 @@ GateProfile parse_gate_profile(std::string_view text);
 // The band's interior, (e − ε)/b ∈ (0, 1) → σ.
 double band_profile(double depth, GateProfile profile);
 
-// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config). Inline: it is on every
-// torque-loop tick.
-inline double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
-  if (level_j <= threshold_j) return 0.0;
-  if (level_j >= threshold_j + band_j) return 1.0;  // band_j = 0: every level above ε
-  return band_profile((level_j - threshold_j) / band_j, profile);
-}
+// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config).
+double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile);
+
+// The same, for a fixed ε, b and profile: 1/b computed once, so a tick costs a multiplication rather than a
+// division. Inline: it is on every torque-loop tick.
+class LevelGate {
+ public:
+  LevelGate(double threshold_j, double band_j, GateProfile profile)
+      : threshold_j_(threshold_j),
+        top_j_(threshold_j + band_j),
+        inverse_band_per_j_(band_j > 0.0 ? 1.0 / band_j : 0.0),
+        profile_(profile) {}
+  double operator()(double level_j) const {
+    if (level_j <= threshold_j_) return 0.0;
+    if (level_j >= top_j_) return 1.0;  // b = 0: every level above ε
+    // min: a subnormal b would make 1/b infinite.
+    return band_profile(std::min(1.0, (level_j - threshold_j_) * inverse_band_per_j_), profile_);
+  }
+
+ private:
+  double threshold_j_;
+  double top_j_;
+  double inverse_band_per_j_;
+  GateProfile profile_;
+};
 
 // α above from σ, the commanded torque w and the velocity q̇ at the interval's start. max_power_w > 0.
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,

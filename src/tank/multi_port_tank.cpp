@@ -19,7 +19,9 @@ double dot(std::span<const double> a, std::span<const double> b) {
 }  // namespace
 
 MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports)
-    : config_(shared), level_j_(shared.initial_energy_j) {
+    : config_(shared),
+      level_gate_(shared.threshold_j, shared.smooth_band_j, shared.smooth_profile),
+      level_j_(shared.initial_energy_j) {
   validate(config_);
   if (ports.empty()) fail("multi-port tank: needs at least one port");
   ports_.reserve(ports.size());
@@ -58,7 +60,7 @@ void MultiPortTank::require_dofs(std::size_t size, const char* what) const {
 }
 
 double MultiPortTank::gate_factor() const {
-  return level_gate_factor(level_j_, config_.threshold_j, config_.smooth_band_j, config_.smooth_profile);
+  return level_gate_(level_j_);
 }
 
 bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) const {
@@ -97,7 +99,7 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot
   double total_power_w = 0.0;
   for (const auto& port : ports_) {
     double power_w = 0.0;
-    port_factor(port, level_factor, w, qdot, power_w);
+    port.factor = port_factor(port, level_factor, w, qdot, power_w);
     total_power_w += power_w;
   }
   if (!std::isfinite(total_power_w)) {
@@ -113,8 +115,7 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot
                                  : 1.0;
   bool passed = false;
   for (const auto& port : ports_) {
-    double power_w = 0.0;
-    const double factor = port_factor(port, level_factor, w, qdot, power_w) * total_share;
+    const double factor = port.factor * total_share;
     scale_torque(factor, w.subspan(port.first, port.config.dofs), w_bar.subspan(port.first, port.config.dofs));
     passed = passed || factor > 0.0;
   }

@@ -76,6 +76,7 @@ class MultiPortTank {
     TankPort config;
     std::size_t first = 0;  // index of its first entry in the torque vector
     EnergyBooks books;
+    mutable double factor = 0.0;  // gate's scratch between its two passes (no storage per call)
   };
   // α_p before the total limit, and its predicted outflow power max(0, α_p w_pᵀq̇_p) [W].
   double port_factor(const Port& port, double level_factor, std::span<const double> w,
@@ -83,6 +84,7 @@ class MultiPortTank {
   void require_dofs(std::size_t size, const char* what) const;
 
   TankConfig config_;
+  LevelGate level_gate_;
   std::vector<Port> ports_;
   std::size_t dofs_ = 0;
   EnergyBooks books_;

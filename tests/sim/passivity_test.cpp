@@ -3,7 +3,9 @@
 // up without bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "stack/registry.hpp"
 #include "experiments/policy_factory.hpp"
@@ -91,6 +93,72 @@ TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   EXPECT_GT(free.final_mech_energy_j - free.initial_mech_energy_j,
             50.0 * (bound_j - gated.initial_mech_energy_j));
   EXPECT_GT(free.final_mech_energy_j, free.max_mech_energy_j - 1e-9);  // still rising at the end
+}
+
+}  // namespace
+}  // namespace etank
+
+namespace etank {
+namespace {
+
+// Issue 19: the residual must not carry the rounding of a level near e0 (2⁻¹³ J at 1e12 J): the storage is
+// built from the tank's exact change since e0.
+TEST(PassivityLargeBudget, TheResidualAtE0OneTrillionIsAsSmallAsAtE0Two) {
+  testing_support::EnergyPumpingPolicy pumping;
+  double largest_j[2];
+  int i = 0;
+  for (double e0 : {2.0, 1e12}) {
+    auto env = stack::make_env(config_for("pendulum.xml", tank::TankMode::off, e0));
+    const EpisodeEnergy e = run_episode(*env, pumping, 0);
+    EXPECT_EQ(e.violations, 0) << "e0 = " << e0 << ": max residual " << e.max_residual_j;
+    largest_j[i++] = e.max_residual_j;
+  }
+  EXPECT_EQ(largest_j[0], largest_j[1]) << "bit for bit: e0 is not in the residual";
+  EXPECT_LT(largest_j[1], 1e-6);
+}
+
+// Issue 18: every tank variant in closed loop, Pendulum under the force field, energy-pumping policy.
+TEST(PassivityTankVariants, BandsAndPowerLimitKeepTheResidualBelowToleranceAndFadeTheTorque) {
+  testing_support::EnergyPumpingPolicy pumping;
+  struct Variant {
+    const char* name;
+    double band_j;
+    tank::GateProfile profile;
+    std::optional<double> power_limit_w;
+  };
+  for (const Variant& v : {Variant{"linear band", 1.0, tank::GateProfile::linear, std::nullopt},
+                           Variant{"cosine band", 1.0, tank::GateProfile::cosine, std::nullopt},
+                           Variant{"power limit", 0.0, tank::GateProfile::cosine, 2.0},
+                           Variant{"cosine band + power limit", 1.0, tank::GateProfile::cosine, 2.0}}) {
+    stack::EnvConfig config = config_for("pendulum.xml", tank::TankMode::inference, 2.0);
+    config.tank.smooth_band_j = v.band_j;
+    config.tank.smooth_profile = v.profile;
+    config.tank.power_limit_w = v.power_limit_w;
+    auto env = stack::make_env(config);
+    pumping.reset(0);
+    core::ResetResult reset = env->reset(0);
+    std::span<const double> observation = reset.observation;
+    double action[1];
+    int violations = 0;
+    double largest_power_w = 0.0;
+    double last_level_j = 2.0;
+    for (bool done = false; !done;) {
+      pumping.act(observation, action);
+      const core::StepResult step = env->step(action);
+      violations += step.info.passivity_residual_j > kToleranceJ;
+      largest_power_w = std::max(largest_power_w, step.info.delta_e_j / env->spec().control_dt_s);
+      last_level_j = step.info.tank_level_j;
+      observation = step.observation;
+      done = step.terminated || step.truncated;
+    }
+    EXPECT_EQ(violations, 0) << v.name;
+    EXPECT_LT(last_level_j, 1.0) << v.name << ": the pumping policy spends the budget into the band";
+    if (v.power_limit_w) {
+      // Per agent step (20 ms, 10 physics steps) the average outflow power stays near P_max: the bound of
+      // gate_shaping.hpp holds per physics step up to a second-order term.
+      EXPECT_LT(largest_power_w, *v.power_limit_w * 1.1) << v.name;
+    }
+  }
 }
 
 }  // namespace
