@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(etank VERSION 0.1.0 LANGUAGES CXX)
+project(etank VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +17,10 @@ option(ETANK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ETANK_WERROR "Treat warnings as errors" OFF)
 option(ETANK_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; instruments every library)" OFF)
 option(ETANK_PRECOMPILE_TORCH "Precompile <torch/torch.h> once for the learner and its tests" ON)
+option(ETANK_BUILD_PYTHON "Build the Python module (python/) when Python 3 and pybind11 are found" ON)
+# Shared libraries: what the installed package ships (SONAME libetank_<folder>.so.<major>.<minor>) and what the
+# Python module links. The tests and the CLI link the same libraries through the build tree's RPATH.
+option(BUILD_SHARED_LIBS "Build the etank libraries as shared libraries" ON)
 
 add_library(etank_warnings INTERFACE)
 target_compile_options(etank_warnings INTERFACE -Wall -Wextra)
@@ -41,19 +45,7 @@ endif()
 # MuJoCo, found once here (the runtime installs its handlers; sim/ simulates with it).
 find_package(mujoco REQUIRED)
 set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_GLOBAL TRUE)
-# Debian's libmujoco-dev exports /usr/include/libqhull_r/ as an include directory without depending on the
-# qhull headers (MuJoCo's public headers do not need them); CMake refuses non-existent imported paths, so
-# keep only the directories that exist.
-get_target_property(etank_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-if(etank_mujoco_includes)
-  set(etank_mujoco_existing_includes "")
-  foreach(dir IN LISTS etank_mujoco_includes)
-    if(EXISTS "${dir}")
-      list(APPEND etank_mujoco_existing_includes "${dir}")
-    endif()
-  endforeach()
-  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${etank_mujoco_existing_includes}")
-endif()
+include(cmake/etank-mujoco-includes.cmake)  # drops the include directory Debian's package lacks
 
 # libtorch, found once here: its imported targets are directory-local unless promoted, and the runtime, learner,
 # tests and benchmarks all link them.
@@ -66,10 +58,15 @@ if(ETANK_WITH_RL)
   endforeach()
 endif()
 
-# Where the MJCF assets are found at run time (overridable with ETANK_ASSETS).
+# Where the MJCF assets are found at run time (overridable with ETANK_ASSETS): next to the installed
+# libraries (<prefix>/share/etank/assets, see cmake/EtankInstall.cmake), else the source tree's.
 set(ETANK_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+include(cmake/EtankInstall.cmake)
 
 add_subdirectory(src)
+if(ETANK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ETANK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -80,3 +77,4 @@ endif()
 if(ETANK_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+etank_install_package()

@@ -11,7 +11,8 @@ set(ETANK_CLI_SOURCES
   env_options.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
-                                 ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+                                 ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+                                 ETANK_INSTALLED_CONFIGS_FROM_BIN="${ETANK_BIN_TO_DATA}/configs")
 target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
 # `etank train` needs the libtorch learner.
 if(TARGET etank_rl)
@@ -19,3 +20,4 @@ if(TARGET etank_rl)
   target_link_libraries(etank PRIVATE etank_rl etank_config)
   target_compile_definitions(etank PRIVATE ETANK_HAVE_RL)
 endif()
+install(TARGETS etank RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

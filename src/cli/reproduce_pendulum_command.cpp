@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "experiments/pendulum_study.hpp"
+#include "io/install_location.hpp"
 
 namespace etank::cli {
 namespace {
@@ -26,6 +27,8 @@ struct ReproduceOptions {
 
 std::filesystem::path default_config(const std::string& name) {
   if (const char* dir = std::getenv("ETANK_CONFIGS")) return std::filesystem::path(dir) / name;
+  // An installed etank reads the presets installed with it (<prefix>/share/etank/configs).
+  if (auto installed = io::data_directory_near_program(ETANK_INSTALLED_CONFIGS_FROM_BIN)) return *installed / name;
   return std::filesystem::path(ETANK_CONFIG_DIR) / name;
 }
 

@@ -1,4 +1,4 @@
 # etank_core: the small interfaces every layer shares — the environment contract (Env) and the policy (Policy).
 # Header-only, no dependency: the tasks, wrappers, learner and studies all see them without an arrow upwards.
 add_library(etank_core INTERFACE)
-target_include_directories(etank_core INTERFACE ${PROJECT_SOURCE_DIR}/src)
+etank_library(etank_core COMPONENT sim)

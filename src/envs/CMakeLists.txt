@@ -6,3 +6,4 @@ add_library(etank_envs
   door_expert.cpp
   tasks.cpp)
 target_link_libraries(etank_envs PUBLIC etank_sim PRIVATE etank_warnings)
+etank_library(etank_envs COMPONENT sim)

@@ -8,7 +8,6 @@ add_library(etank_experiments
   pendulum_profiles.cpp
   pendulum_claims.cpp
   plot.cpp)
-target_include_directories(etank_experiments PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
 # Rollouts, policies by name and the Door study (Fig. 5) need the simulator.
 if(TARGET etank_sim)
@@ -20,4 +19,9 @@ endif()
 if(TARGET etank_rl)
   target_link_libraries(etank_experiments PUBLIC etank_rl)
   target_compile_definitions(etank_experiments PRIVATE ETANK_HAVE_RL)
+endif()
+if(TARGET etank_rl)
+  etank_library(etank_experiments COMPONENT rl)
+else()
+  etank_library(etank_experiments COMPONENT sim)
 endif()

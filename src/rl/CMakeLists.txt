@@ -2,7 +2,6 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # Torch-free data structures (replay buffer, running normalisation): testable and usable without libtorch.
 add_library(etank_rl_data replay_buffer.cpp normalization.cpp)
-target_include_directories(etank_rl_data PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_rl_data PUBLIC etank_io fmt::fmt PRIVATE etank_warnings)
 add_library(etank_rl
   networks.cpp
@@ -16,7 +15,6 @@ add_library(etank_rl
   trainer.cpp
   run_files.cpp
   divergence_guard.cpp)
-target_include_directories(etank_rl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_core etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
 
 # <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,
@@ -29,8 +27,17 @@ function(etank_use_torch_pch target)
   if(ETANK_PRECOMPILE_TORCH)
     if(target STREQUAL "etank_rl")
       target_precompile_headers(etank_rl PRIVATE <torch/torch.h>)
+      # GCC refuses a precompiled header when a macro of the command line that made it is missing: the
+      # etank_rl_EXPORTS that CMake defines for a shared library would make every reuser parse torch again.
+      set_target_properties(etank_rl PROPERTIES DEFINE_SYMBOL "")
     else()
       target_precompile_headers(${target} REUSE_FROM etank_rl)
+      # GCC uses a precompiled header only with the same -fpic/-fpie setting it was made with (else it parses
+      # the header again, silently): the shared learner is built -fPIC, so its reusers are too (PIC code links
+      # into a PIE executable as it is).
+      if(BUILD_SHARED_LIBS)
+        target_compile_options(${target} PRIVATE -fPIC)
+      endif()
     endif()
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
       target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
@@ -38,3 +45,5 @@ function(etank_use_torch_pch target)
   endif()
 endfunction()
 etank_use_torch_pch(etank_rl)
+etank_library(etank_rl_data COMPONENT rl HEADERS rl)
+etank_library(etank_rl COMPONENT rl HEADERS NONE)

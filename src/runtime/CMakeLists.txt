@@ -14,7 +14,7 @@ add_custom_target(etank_build_info
 
 add_library(etank_runtime blas.cpp process.cpp platform.cpp interrupt.cpp)
 add_dependencies(etank_runtime etank_build_info)
-target_include_directories(etank_runtime PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${etank_build_info_dir})
+target_include_directories(etank_runtime PRIVATE ${etank_build_info_dir})
 target_compile_definitions(etank_runtime PRIVATE ETANK_VERSION_STRING="${PROJECT_VERSION}"
                                                  ETANK_BUILD_TYPE_STRING="${CMAKE_BUILD_TYPE}")
 target_link_libraries(etank_runtime PUBLIC etank_io nlohmann_json::nlohmann_json
@@ -23,3 +23,4 @@ if(ETANK_WITH_RL)
   target_link_libraries(etank_runtime PRIVATE ${TORCH_LIBRARIES})
   target_compile_definitions(etank_runtime PRIVATE ETANK_HAVE_TORCH)
 endif()
+etank_library(etank_runtime COMPONENT sim)

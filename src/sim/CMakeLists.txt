@@ -5,6 +5,8 @@ add_library(etank_sim
   transducer.cpp
   joint_velocity_transducer.cpp
   mujoco_env.cpp)
-target_include_directories(etank_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(etank_sim PRIVATE ETANK_ASSET_DIR="${ETANK_ASSET_DIR}")
+# The installed assets are found relative to the installed library; the source tree's are the build tree's.
+target_compile_definitions(etank_sim PRIVATE ETANK_ASSET_DIR="${ETANK_ASSET_DIR}"
+                                             ETANK_INSTALLED_ASSETS_FROM_LIB="${ETANK_LIB_TO_DATA}/assets")
 target_link_libraries(etank_sim PUBLIC etank_core etank_tank etank_io mujoco::mujoco fmt::fmt PRIVATE etank_warnings)
+etank_library(etank_sim COMPONENT sim)

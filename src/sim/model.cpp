@@ -8,9 +8,13 @@
 #include <system_error>
 
 #include "io/error.hpp"
+#include "io/install_location.hpp"
 
 #ifndef ETANK_ASSET_DIR
 #error "ETANK_ASSET_DIR must be defined by the build (the source tree's assets/ directory)"
+#endif
+#ifndef ETANK_INSTALLED_ASSETS_FROM_LIB
+#error "ETANK_INSTALLED_ASSETS_FROM_LIB must be defined by the build (installed assets relative to the library)"
 #endif
 
 namespace etank::sim {
@@ -42,6 +46,12 @@ DataPtr make_data(const mjModel& model) {
 std::filesystem::path asset_directory() {
   if (const char* from_env = std::getenv("ETANK_ASSETS"); from_env != nullptr && *from_env != '\0') {
     return std::filesystem::path(from_env);
+  }
+  // An installed library finds the assets installed with it (<prefix>/share/etank/assets), a build tree's the
+  // source tree's.
+  if (auto installed = io::data_directory_near_module(reinterpret_cast<const void*>(&asset_directory),
+                                                      ETANK_INSTALLED_ASSETS_FROM_LIB)) {
+    return *installed;
   }
   return std::filesystem::path(ETANK_ASSET_DIR);
 }

@@ -2,3 +2,4 @@
 find_package(fmt REQUIRED)
 add_library(etank_stack registry.cpp)
 target_link_libraries(etank_stack PUBLIC etank_envs etank_wrappers etank_config PRIVATE fmt::fmt etank_warnings)
+etank_library(etank_stack COMPONENT sim)

@@ -3,5 +3,5 @@ add_library(etank_tank
   task_energy.cpp
   tank_mode.cpp
   passivity_monitor.cpp)
-target_include_directories(etank_tank PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_tank PRIVATE etank_warnings)
+etank_library(etank_tank COMPONENT tank)

@@ -8,3 +8,4 @@ add_library(etank_wrappers
   force_field.cpp
   periodic_force_field.cpp)
 target_link_libraries(etank_wrappers PUBLIC etank_sim PRIVATE fmt::fmt etank_warnings)
+etank_library(etank_wrappers COMPONENT sim)

@@ -1,0 +1,67 @@
+# The `etank` Python module: etank/ (the Python package) and _etank (pybind11 bindings over the C++ libraries),
+# built when Python 3 with numpy and pybind11 (Debian: python3-dev python3-numpy pybind11-dev) are found.
+# In the build tree the package is assembled in ${CMAKE_BINARY_DIR}/python (PYTHONPATH for the tests); it is
+# installed into <prefix>/lib/python3/dist-packages/etank.
+if(NOT TARGET etank_stack)
+  message(STATUS "etank Python module: off (needs the simulator, ETANK_WITH_SIM)")
+  return()
+endif()
+# An instrumented module cannot load into an uninstrumented interpreter (the sanitizer runtime must come first).
+if(ETANK_SANITIZE OR ETANK_BUILD_FUZZERS)
+  message(STATUS "etank Python module: off in sanitizer and fuzzer builds")
+  return()
+endif()
+# The interpreter Debian's numpy and pybind11 are built for, rather than another one earlier in PATH (pyenv).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module NumPy)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "etank Python module: off (Python 3 with numpy and pybind11 not found; see scripts/setup)")
+  return()
+endif()
+message(STATUS "etank Python module: on (${Python_EXECUTABLE}, pybind11 ${pybind11_VERSION})")
+
+set(ETANK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/etank)
+set(ETANK_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/etank)
+
+pybind11_add_module(etank_python MODULE etank_module.cpp)
+set_target_properties(etank_python PROPERTIES OUTPUT_NAME _etank LIBRARY_OUTPUT_DIRECTORY ${ETANK_PYTHON_PACKAGE_DIR})
+target_compile_definitions(etank_python PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
+# runtime::initialize_process() compiled into the module without torch: the module must not load Debian's
+# libtorch into a Python process that may hold PyTorch's own (two copies of the same symbols), so it never
+# touches torch's threads; MuJoCo's handlers and (on request) OpenBLAS's threads are set as the CLI sets them.
+target_sources(etank_python PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/process.cpp ${PROJECT_SOURCE_DIR}/src/runtime/blas.cpp)
+target_link_libraries(etank_python PRIVATE etank_stack mujoco::mujoco ${CMAKE_DL_LIBS} etank_warnings)
+# Installed beside the package, the module finds the libraries in <prefix>/lib.
+file(RELATIVE_PATH etank_python_to_lib "/${ETANK_INSTALL_PYTHONDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(etank_python PROPERTIES INSTALL_RPATH "$ORIGIN/${etank_python_to_lib}")
+
+# The Python sources, copied next to the module at build time.
+set(etank_python_sources __init__.py envs.py passivize.py)
+foreach(source IN LISTS etank_python_sources)
+  add_custom_command(TARGET etank_python POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/etank/${source}
+                             ${ETANK_PYTHON_PACKAGE_DIR}/${source}
+                     VERBATIM)
+endforeach()
+list(TRANSFORM etank_python_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/etank/)
+set_property(TARGET etank_python APPEND PROPERTY LINK_DEPENDS ${etank_python_sources})
+
+install(TARGETS etank_python LIBRARY DESTINATION ${ETANK_INSTALL_PYTHONDIR})
+install(FILES ${etank_python_sources} DESTINATION ${ETANK_INSTALL_PYTHONDIR})
+
+# pytest, one CTest test per file; no cache or bytecode written into the source tree.
+if(ETANK_BUILD_TESTS)
+  file(GLOB etank_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file IN LISTS etank_python_tests)
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME Python.${test_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(Python.${test_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;ETANK_ASSETS=${ETANK_ASSET_DIR};ETANK_BINARY=$<TARGET_FILE:etank>")
+  endforeach()
+endif()

@@ -1,0 +1,46 @@
+"""etank from Python: the virtual energy tank, the environments by name, and a tank around any policy.
+
+    import etank
+    tank = etank.EnergyTank(initial_energy_j=3.0, threshold_j=0.0)
+    w_bar = tank.gate(w)                       # w while the tank holds energy, zeros once it is empty
+    tank.update(w_bar, q_before, q_after)      # the energy the torque put in over the interval [J]
+
+    env = etank.make("pendulum", tank_mode="inference", initial_energy_j=2.0, max_episode_steps=200)
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(action)
+
+    policy = etank.Passivized(my_torque_policy, initial_energy_j=2.0)   # gates torques from joint positions
+
+The same C++ code as the `etank` CLI runs underneath: an episode's energy books are the CLI's to the last bit.
+Bad arguments raise ValueError. Importing the module sets MuJoCo's error and warning handlers (errors raise,
+nothing reads standard input or writes MUJOCO_LOG.TXT). It does not link libtorch, so torch's threads (and a
+PyTorch the host imports) are the host's; OpenBLAS's threads change only if initialize_process(blas_threads=N)
+asks.
+"""
+from ._etank import (  # noqa: F401  (the public names)
+    EnergyTank,
+    TaskEnergyEstimator,
+    __version__,
+    asset_directory,
+    env_names,
+    initial_energy_above,
+    initialize_process,
+    tank_modes,
+)
+from .envs import Env, make  # noqa: F401
+from .passivize import Passivized  # noqa: F401
+
+initialize_process()
+
+__all__ = [
+    "EnergyTank",
+    "Env",
+    "Passivized",
+    "TaskEnergyEstimator",
+    "asset_directory",
+    "env_names",
+    "initial_energy_above",
+    "initialize_process",
+    "make",
+    "tank_modes",
+]
