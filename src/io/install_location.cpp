@@ -12,9 +12,11 @@ std::optional<std::filesystem::path> existing_directory(const std::filesystem::p
   std::error_code error;
   const std::filesystem::path module = std::filesystem::canonical(module_file, error);
   if (error) return std::nullopt;
-  const std::filesystem::path candidate = (module.parent_path() / relative).lexically_normal();
+  const std::filesystem::path candidate = module.parent_path() / relative;
   if (!std::filesystem::is_directory(candidate, error)) return std::nullopt;
-  return candidate;
+  std::filesystem::path directory = std::filesystem::canonical(candidate, error);
+  if (error) return std::nullopt;
+  return directory;
 }
 
 }  // namespace
