@@ -28,7 +28,8 @@ message(STATUS "etank Python module: on (${Python_EXECUTABLE}, pybind11 ${pybind
 set(ETANK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/etank)
 set(ETANK_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/etank)
 
-pybind11_add_module(etank_python MODULE etank_module.cpp)
+# NO_EXTRAS: no link-time optimisation of thin bindings (its serial LTRANS link cost more CI time than it saves).
+pybind11_add_module(etank_python MODULE NO_EXTRAS etank_module.cpp)
 set_target_properties(etank_python PROPERTIES OUTPUT_NAME _etank LIBRARY_OUTPUT_DIRECTORY ${ETANK_PYTHON_PACKAGE_DIR})
 target_compile_definitions(etank_python PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
 # runtime::initialize_process() compiled into the module without torch: the module must not load Debian's
