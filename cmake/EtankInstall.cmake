@@ -40,6 +40,8 @@ function(etank_library target)
                                                SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  # The headers use C++20 (std::span): a consumer linking etank::<name> compiles with at least C++20.
+  target_compile_features(${target} ${scope} cxx_std_20)
   target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/etank>)

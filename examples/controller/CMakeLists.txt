@@ -5,10 +5,8 @@
 cmake_minimum_required(VERSION 3.20)
 project(etank_controller_example LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-
-# etank::tank links nothing but the C++ standard library: no MuJoCo, no torch, no fmt.
+# etank::tank links nothing but the C++ standard library (no MuJoCo, no torch, no fmt) and brings the C++20
+# its headers need.
 find_package(etank 0.2 CONFIG REQUIRED COMPONENTS tank)
 
 add_executable(impedance_controller impedance_controller.cpp)
