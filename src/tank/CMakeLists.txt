@@ -6,5 +6,5 @@ add_library(etank_tank
   energy_books.cpp
   gate_shaping.cpp
   multi_port_tank.cpp)
-target_include_directories(etank_tank PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_tank PRIVATE etank_warnings)
+etank_library(etank_tank COMPONENT tank)
