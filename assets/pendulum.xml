@@ -8,10 +8,16 @@
   <default>
     <joint armature="1" damping="1"/>
   </default>
+  <asset>
+    <!-- Looks only (videos): a sky to see the rod against. -->
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.45 0.55 0.7" rgb2="0.08 0.08 0.12" width="64" height="64"/>
+  </asset>
   <worldbody>
+    <!-- The default view of videos (etank evaluate --video): along the hinge axis, +y to the right, +z up. -->
+    <camera name="side" pos="1.3 0 0" xyaxes="0 1 0 0 0 1"/>
     <body name="rod" pos="0 0 0">
       <joint name="hinge" type="hinge" axis="1 0 0" limited="false" frictionloss="0.01"/>
-      <geom name="rod" type="capsule" fromto="0 0.5 0 0 0 0" size="0.01" mass="1"/>
+      <geom name="rod" type="capsule" fromto="0 0.5 0 0 0 0" size="0.01" mass="1" rgba="0.95 0.6 0.2 1"/>
     </body>
   </worldbody>
   <actuator>

@@ -50,6 +50,9 @@
 
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
+    <!-- Views for videos (etank evaluate --video): the first is the default. -->
+    <camera name="overview" pos="-0.5 -1.5 1.9" xyaxes="0.819 -0.573 0 0.241 0.345 0.907"/>
+    <camera name="front" pos="1.9 -1.3 1.7" xyaxes="0.707 0.707 0 -0.252 0.252 0.935"/>
     <geom name="floor" type="plane" size="3 3 0.1" contype="0" conaffinity="1" rgba="0.8 0.8 0.8 1"/>
     <geom name="table" class="world_solid" type="box" pos="0.575 0 0.775" size="0.425 0.6 0.025"/>
     <geom name="pedestal" class="world_solid" type="box" pos="0 0 0.4" size="0.12 0.12 0.4" rgba="0.3 0.3 0.3 1"/>

@@ -1,0 +1,4 @@
+# The renderer and the encoder on the real models (offscreen EGL on Mesa; ffmpeg/ffprobe from scripts/setup).
+etank_add_test(render_test
+  SOURCES render_test.cpp video_encoder_test.cpp
+  LIBS etank_render etank_stack)
