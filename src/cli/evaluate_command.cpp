@@ -1,6 +1,8 @@
 // `etank evaluate`: runs a policy in an environment for N episodes, with the tank in any of its modes, and
 // writes episodes.csv, summary.json (and steps.csv with --log-steps) into a directory that appears complete
-// or not at all.
+// or not at all; with --video, a clip of the first episodes with the tank gauge (experiments/rollout_video),
+// put in place together with the results. The video options are not part of summary.json's arguments: the
+// results of a run are the same with and without a video, files included.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -9,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
@@ -16,6 +19,8 @@
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
+#include "experiments/rollout_video.hpp"
+#include "render/frame_overlay.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
@@ -34,7 +39,30 @@ struct EvaluateOptions {
   std::string out;
   bool log_steps = false;
   bool overwrite = false;
+  std::optional<std::string> video;
+  int video_episodes = 1;
+  std::string video_size = "640x480";
+  std::optional<double> video_fps;
+  std::string camera;
 };
+
+// Checked before anything is written; the renderer and encoder check the rest (size against the model's
+// buffer, camera, OpenGL, ffmpeg, the path).
+std::optional<experiments::VideoOptions> video_options(const EvaluateOptions& o) {
+  if (!o.video) return std::nullopt;
+  experiments::VideoOptions video;
+  video.file = *o.video;
+  if (o.video_episodes < 1 || o.video_episodes > o.episodes) {
+    throw UserError(fmt::format("--video-episodes {} must be between 1 and --episodes ({})", o.video_episodes,
+                                o.episodes));
+  }
+  video.episodes = o.video_episodes;
+  video.size = render::parse_frame_size(o.video_size, "--video-size");
+  video.fps = o.video_fps;
+  video.camera = o.camera;
+  video.overwrite = o.overwrite;
+  return video;
+}
 
 nlohmann::json arguments_json(const EvaluateOptions& o) {
   nlohmann::json json = to_json(o.env);
@@ -75,6 +103,8 @@ void run_evaluate(const EvaluateOptions& o) {
   const stack::EnvConfig config = to_env_config(o.env);
   std::unique_ptr<core::Env> env = stack::make_env(config);
   std::unique_ptr<core::Policy> policy = experiments::make_policy(o.policy, env->spec(), o.seed);
+  std::optional<experiments::RolloutVideo> video;
+  if (const auto options = video_options(o)) video.emplace(*env, *options, experiments::VideoLabels{o.policy, o.env.tank_mode});
   io::StagedOutputDir out(o.out, o.overwrite);
 
   std::optional<std::ofstream> steps_file;
@@ -88,7 +118,11 @@ void run_evaluate(const EvaluateOptions& o) {
   rollout.episodes = o.episodes;
   rollout.seed = o.seed;
   rollout.policy_name = o.policy;
-  rollout.step_sink = steps_sink ? &*steps_sink : nullptr;
+  std::vector<experiments::StepSink*> sinks;
+  if (steps_sink) sinks.push_back(&*steps_sink);
+  if (video) sinks.push_back(&*video);
+  experiments::StepSinks all_sinks(sinks);
+  rollout.step_sink = sinks.empty() ? nullptr : &all_sinks;
   rollout.on_episode_done = progress_reporter(tank::gates_torque(config.tank_mode));
   rollout.stop_requested = runtime::interrupt_requested;  // Ctrl-C: the staged output directory is discarded
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
@@ -102,7 +136,9 @@ void run_evaluate(const EvaluateOptions& o) {
   io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());
   const nlohmann::json summary = experiments::summary_json(result, arguments_json(o));
   io::write_file_atomic(out.staging() / "summary.json", summary.dump(2) + "\n");
+  if (video) video->close();  // ffmpeg's failure leaves neither the results nor the video
   out.commit();
+  if (video) video->commit();
 
   // The largest ê_N is a task energy e* only when nothing was gated; with the gate it is bounded by e0 (plus at
   // most one interval's energy: the gate acts at the start of an interval).
@@ -114,6 +150,10 @@ void run_evaluate(const EvaluateOptions& o) {
   fmt::print("{} episodes of '{}' on {} (tank {}): mean return {:.4f}, {}, max passivity residual {:.3g} J → {}\n",
              o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(), energy,
              experiments::summarize(result).max_passivity_residual_j, o.out);
+  if (video) {
+    fmt::print("video: {} episode(s), {} frames at {:.4g} frames/s, camera {} → {}\n", o.video_episodes,
+               video->frames(), video->fps(), video->camera_name(), *o.video);
+  }
 }
 
 }  // namespace
@@ -132,7 +172,20 @@ void add_evaluate_command(CLI::App& app) {
       ->check(seed_value());
   cmd->add_option("--out", o->out, "Results directory (written atomically)")->required();
   cmd->add_flag("--log-steps", o->log_steps, "Also write steps.csv, one row per agent step");
-  cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
+  cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory (and video)");
+  auto* video = cmd->add_option("--video", o->video,
+                                "Also film the first episodes: FILE.mp4 (H.264) or FILE.gif, with the tank gauge");
+  cmd->add_option("--video-episodes", o->video_episodes, "How many episodes the video shows")
+      ->capture_default_str()
+      ->needs(video);
+  cmd->add_option("--video-size", o->video_size, "Frame size WIDTHxHEIGHT in pixels (at most the model's "
+                  "offscreen buffer)")
+      ->capture_default_str()
+      ->needs(video);
+  cmd->add_option("--video-fps", o->video_fps, "Frames per second of simulated time (default: the agent's rate)")
+      ->needs(video);
+  cmd->add_option("--camera", o->camera, "A camera of the model, or 'free' (default: the model's first camera)")
+      ->needs(video);
   cmd->callback([o] { run_evaluate(*o); });
 }
 

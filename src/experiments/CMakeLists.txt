@@ -13,8 +13,8 @@ target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt n
 # Rollouts, policies by name and the Door study (Fig. 5) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)
-  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp)
-  target_link_libraries(etank_experiments PUBLIC etank_stack etank_policies)
+  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp rollout_video.cpp)
+  target_link_libraries(etank_experiments PUBLIC etank_stack etank_policies etank_render)
 endif()
 # Trained SAC runs and TorchScript modules as policies.
 if(TARGET etank_rl)

@@ -116,6 +116,7 @@ RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOpt
     EpisodeBooks books(episode, seed, spec.metric_names.size(), reset.info);
     std::span<const double> observation = reset.observation;
     check_env_outputs(observation, 0.0, spec.name, episode, -1);
+    if (options.step_sink != nullptr) options.step_sink->on_reset(episode, reset);
     bool done = false;
     while (!done) {
       if (options.stop_requested && options.stop_requested())

@@ -10,6 +10,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/env.hpp"
@@ -48,7 +49,27 @@ struct StepRecord {
 class StepSink {
  public:
   virtual ~StepSink() = default;
+  // The episode's initial state, after the environment's reset (before its first step).
+  virtual void on_reset(int episode, const core::ResetResult& reset) {
+    (void)episode;
+    (void)reset;
+  }
   virtual void on_step(const StepRecord& record) = 0;
+};
+
+// Hands every call to each of several sinks, in order (e.g. steps.csv and a video).
+class StepSinks final : public StepSink {
+ public:
+  explicit StepSinks(std::vector<StepSink*> sinks) : sinks_(std::move(sinks)) {}
+  void on_reset(int episode, const core::ResetResult& reset) override {
+    for (StepSink* sink : sinks_) sink->on_reset(episode, reset);
+  }
+  void on_step(const StepRecord& record) override {
+    for (StepSink* sink : sinks_) sink->on_step(record);
+  }
+
+ private:
+  std::vector<StepSink*> sinks_;
 };
 
 struct RolloutOptions {

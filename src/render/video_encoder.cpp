@@ -143,7 +143,7 @@ VideoEncoder::VideoEncoder(fs::path destination, const VideoSettings& settings)
 }
 
 VideoEncoder::~VideoEncoder() {
-  if (!finished_) discard();
+  if (!committed_) discard();
 }
 
 void VideoEncoder::start_ffmpeg(const fs::path& ffmpeg) {
@@ -175,7 +175,7 @@ void VideoEncoder::start_ffmpeg(const fs::path& ffmpeg) {
 }
 
 void VideoEncoder::write_frame(std::span<const std::uint8_t> rgb) {
-  assert(!finished_ && frame_socket_ >= 0);
+  assert(!closed_ && frame_socket_ >= 0);
   assert(rgb.size() == 3 * static_cast<std::size_t>(settings_.size.width) * settings_.size.height);
   send_all(frame_socket_, rgb.data(), rgb.size(), [this] {
     const int status = wait_for_ffmpeg();
@@ -185,8 +185,8 @@ void VideoEncoder::write_frame(std::span<const std::uint8_t> rgb) {
   ++frames_written_;
 }
 
-void VideoEncoder::finish() {
-  assert(!finished_);
+void VideoEncoder::close() {
+  assert(!closed_);
   ::close(frame_socket_);  // end of input: ffmpeg writes the file's end
   frame_socket_ = -1;
   const int status = wait_for_ffmpeg();
@@ -195,10 +195,16 @@ void VideoEncoder::finish() {
                                 ffmpeg_error_text()));
   }
   io::sync_file(temp_path_);
+  closed_ = true;
+}
+
+void VideoEncoder::commit() {
+  assert(!committed_);
+  if (!closed_) close();
   if (::rename(temp_path_.c_str(), destination_.c_str()) != 0) {
     throw UserError(fmt::format("cannot put video '{}' in place: {}", destination_.string(), std::strerror(errno)));
   }
-  finished_ = true;
+  committed_ = true;
   io::sync_directory(destination_.has_parent_path() ? destination_.parent_path() : fs::path("."));
   std::fclose(ffmpeg_log_);
   ffmpeg_log_ = nullptr;

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../cli/cli_runner.hpp"
@@ -46,6 +47,18 @@ void save_torchscript(const fs::path& path, const std::string& forward_body) {
 
 std::function<void(const fs::path&)> torchscript(const std::string& forward_body) {
   return [=](const fs::path& ws) { save_torchscript(ws / "policy.pt", forward_body); };
+}
+
+// A PATH of its own ({ws}/bin): `timeout`, which runs each case, and the given scripts (name, text).
+std::function<void(const fs::path&)> tools_only(std::vector<std::pair<std::string, std::string>> scripts) {
+  return [=](const fs::path& ws) {
+    fs::create_directories(ws / "bin");
+    fs::create_symlink("/usr/bin/timeout", ws / "bin" / "timeout");
+    for (const auto& [name, text] : scripts) {
+      write_text(ws / "bin" / name, text);
+      fs::permissions(ws / "bin" / name, fs::perms::owner_all);
+    }
+  };
 }
 
 // A run directory, then one change that breaks it.
@@ -98,6 +111,28 @@ std::vector<BadInput> bad_inputs() {
       {"policy_constant_wrong_size", kEval + "--policy constant:0.1,0.2", "2 values given"},
       {"policy_sine_one_value", kEval + "--policy sine:0.5", "2 values"},
       {"policy_door_expert_on_pendulum", kEval + "--policy scripted:door", "scripted:door"},
+      // --video (the results directory is not made either: nothing half-written)
+      {"video_unknown_extension", kEval + "--video {ws}/clip.avi", "unknown extension '.avi', use .mp4"},
+      {"video_directory_missing", kEval + "--video {ws}/no/such/clip.mp4", "does not exist"},
+      {"video_path_is_a_directory", kEval + "--video {ws}/taken.mp4", "is a directory", file("taken.mp4/x", "x")},
+      {"video_file_exists", kEval + "--video {ws}/clip.mp4", "already exists", file("clip.mp4", "mine")},
+      {"video_size_above_offscreen_buffer", kEval + "--video {ws}/clip.mp4 --video-size 1280x720",
+       "exceeds model 'pendulum''s offscreen buffer 640x480"},
+      {"video_size_malformed", kEval + "--video {ws}/clip.mp4 --video-size big", "'big' is not WIDTHxHEIGHT"},
+      {"video_size_odd_for_mp4", kEval + "--video {ws}/clip.mp4 --video-size 321x240", "even width and height"},
+      {"video_zero_fps", kEval + "--video {ws}/clip.mp4 --video-fps 0", "frame rate 0"},
+      {"video_more_episodes_than_run", kEval + "--video {ws}/clip.mp4 --video-episodes 2", "--video-episodes 2"},
+      {"video_unknown_camera", kEval + "--video {ws}/clip.mp4 --camera top", "camera 'top' is not in model"},
+      {"video_option_without_video", kEval + "--video-size 320x240", "requires --video"},
+      // No EGL vendor (glvnd reads the list from this variable): as on a machine without Mesa's EGL.
+      {"video_without_opengl", kEval + "--video {ws}/clip.mp4", "no OpenGL for offscreen rendering", {},
+       "__EGL_VENDOR_LIBRARY_FILENAMES={ws}/no-vendor.json"},
+      {"video_without_ffmpeg", kEval + "--video {ws}/clip.mp4", "ffmpeg is not on PATH", tools_only({}),
+       "PATH={ws}/bin"},
+      // An ffmpeg that fails: the error quotes it, and neither the video nor the results appear.
+      {"video_ffmpeg_fails", kEval + "--video {ws}/clip.mp4", "Unknown encoder 'libx264'",
+       tools_only({{"ffmpeg", "#!/bin/sh\n/bin/cat >/dev/null\necho \"Unknown encoder 'libx264'\" >&2\nexit 1\n"}}),
+       "PATH={ws}/bin"},
       // task-energy and reproduce
       {"task_energy_with_gate", "task-energy --policy zero --tank inference --out {ws}/out", "--tank must be off"},
       {"task_energy_negative_margin", "task-energy --policy zero --margin -1 --out {ws}/out", "--margin"},

@@ -42,7 +42,7 @@ std::vector<std::uint8_t> test_frame(FrameSize size, int index) {
 void encode(const fs::path& file, FrameSize size, double fps, int frames) {
   VideoEncoder encoder(file, VideoSettings{size, fps, false});
   for (int i = 0; i < frames; ++i) encoder.write_frame(test_frame(size, i));
-  encoder.finish();
+  encoder.commit();
 }
 
 std::vector<std::string> entries(const fs::path& directory) {
@@ -112,7 +112,7 @@ TEST(VideoEncoder, AnExistingFileIsReplacedOnlyWhenAskedAndOnlyWhenDone) {
   EXPECT_EQ(fs::file_size(dir / "clip.mp4"), 4u);
   VideoEncoder encoder(dir / "clip.mp4", VideoSettings{FrameSize{64, 48}, 10.0, true});
   encoder.write_frame(test_frame(FrameSize{64, 48}, 0));
-  encoder.finish();
+  encoder.commit();
   EXPECT_EQ(probe_video(dir / "clip.mp4").frames, 1);
 }
 
