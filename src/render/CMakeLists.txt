@@ -6,5 +6,5 @@ add_library(etank_render
   frame_overlay.cpp
   scene_renderer.cpp
   video_encoder.cpp)
-target_include_directories(etank_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(etank_render PUBLIC etank_sim etank_io mujoco::mujoco fmt::fmt PRIVATE OpenGL::EGL etank_warnings)
+etank_library(etank_render COMPONENT sim)

@@ -138,7 +138,7 @@ std::vector<BadInput> bad_inputs() {
        "PATH={ws}/bin"},
       // An ffmpeg that fails: the error quotes it, and neither the video nor the results appear.
       {"video_ffmpeg_fails", kEval + "--video {ws}/clip.mp4", "Unknown encoder 'libx264'",
-       tools_only({{"ffmpeg", "#!/bin/sh\n/bin/cat >/dev/null\necho \"Unknown encoder 'libx264'\" >&2\nexit 1\n"}}),
+       tools_only({{"ffmpeg", "#!/bin/sh\necho \"Unknown encoder 'libx264'\" >&2\nexit 1\n"}}),
        "PATH={ws}/bin"},
       // task-energy and reproduce
       {"task_energy_with_gate", "task-energy --policy zero --tank inference --out {ws}/out", "--tank must be off"},

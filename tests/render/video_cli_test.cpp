@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 
 #include "../cli/cli_runner.hpp"
@@ -94,8 +95,12 @@ TEST_F(VideoCli, APendulumClipShowsItsTankDrainingAndChangesNoResult) {
   ASSERT_EQ(unfilmed.exit_code, 0) << unfilmed.output;
 
   // Rendering changes no result; the same seed films the same bytes.
-  for (const char* file : {"episodes.csv", "steps.csv", "summary.json"})
+  for (const char* file : {"episodes.csv", "steps.csv"})
     EXPECT_EQ(read(root_ / "a" / file), read(root_ / "c" / file)) << file;
+  // summary.json records its own --out, the one argument the two runs do not share.
+  const std::regex out_argument("\"out\": \"[^\"]*\"");
+  EXPECT_EQ(std::regex_replace(read(root_ / "a" / "summary.json"), out_argument, "\"out\""),
+            std::regex_replace(read(root_ / "c" / "summary.json"), out_argument, "\"out\""));
   EXPECT_EQ(read(root_ / "a.mp4"), read(root_ / "b.mp4"));
 
   // One episode filmed (the default) at kFps in simulated time: frame 0 is the reset, then one frame every
