@@ -86,27 +86,26 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
                set);
 }
 
+// A flag's text parsed by the tank's own parser; its std::invalid_argument becomes one line naming the flag.
+template <typename Parse>
+auto parsed_flag(const char* flag, Parse parse, const std::string& text) {
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(fmt::format("{}: {}", flag, error.what()));
+  }
+}
+
 stack::EnvConfig to_env_config(const EnvOptions& options) {
   stack::EnvConfig config;
   config.name = options.env;
-  try {
-    config.tank_mode = tank::parse_tank_mode(options.tank_mode);
-  } catch (const std::invalid_argument& error) {
-    throw UserError(fmt::format("--tank: {}", error.what()));
-  }
-  try {
-    config.tank.rule = tank::parse_update_rule(options.tank_rule);
-  } catch (const std::invalid_argument& error) {
-    throw UserError(fmt::format("--tank-rule: {}", error.what()));
-  }
+  config.tank_mode = parsed_flag("--tank", tank::parse_tank_mode, options.tank_mode);
+  config.tank.rule = parsed_flag("--tank-rule", tank::parse_update_rule, options.tank_rule);
   config.tank.initial_energy_j = options.tank_init_j;
   config.tank.threshold_j = options.tank_threshold_j;
   config.tank.max_energy_j = options.tank_max_j;
-  try {
-    config.tank.smooth_profile = tank::parse_gate_profile(options.tank_smooth_profile);
-  } catch (const std::invalid_argument& error) {
-    throw UserError(fmt::format("--tank-smooth-profile: {}", error.what()));
-  }
+  config.tank.smooth_profile =
+      parsed_flag("--tank-smooth-profile", tank::parse_gate_profile, options.tank_smooth_profile);
   config.tank.smooth_band_j = options.tank_smooth_band_j;
   config.tank.power_limit_w = options.tank_power_limit_w;
   config.tank.refill_stop_j = options.tank_refill_stop_j;
