@@ -8,7 +8,12 @@ set(ETANK_CLI_SOURCES
   reproduce_door_command.cpp
   task_energy_command.cpp
   evaluate_command.cpp
-  env_options.cpp)
+  env_options.cpp
+  launcher_options.cpp
+  status_command.cpp
+  report_command.cpp
+  sweep_command.cpp
+  study_task_command.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"
                                  ETANK_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"

@@ -11,6 +11,11 @@ void add_reproduce_door_command(CLI::App& reproduce);      // reproduce_door_com
 void add_task_energy_command(CLI::App& app);  // task_energy_command.cpp
 void add_evaluate_command(CLI::App& app);   // evaluate_command.cpp
 
+void add_status_command(CLI::App& app);     // status_command.cpp
+void add_report_command(CLI::App& app);     // report_command.cpp
+void add_sweep_command(CLI::App& app);      // sweep_command.cpp
+void add_study_task_command(CLI::App& app); // study_task_command.cpp (hidden: what Slurm tasks run)
+
 void add_train_command(CLI::App& app);      // train_command.cpp (built when etank_rl exists)
 
 }  // namespace etank::cli

@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
   reproduce->require_subcommand(1);
   etank::cli::add_reproduce_pendulum_command(*reproduce);
   etank::cli::add_reproduce_door_command(*reproduce);
+  etank::cli::add_sweep_command(app);
+  etank::cli::add_status_command(app);
+  etank::cli::add_report_command(app);
+  etank::cli::add_study_task_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& request) {

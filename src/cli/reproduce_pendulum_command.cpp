@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/launcher_options.hpp"
 #include "experiments/pendulum_study.hpp"
 #include "io/install_location.hpp"
 
@@ -21,8 +22,8 @@ struct ReproduceOptions {
   std::string config;
   std::string out;
   std::vector<std::string> overrides;  // appended to the profile's own, recorded in study.json
-  int jobs = 2;
   double margin = 0.0;
+  LauncherFlags launch;
 };
 
 std::filesystem::path default_config(const std::string& name) {
@@ -30,6 +31,19 @@ std::filesystem::path default_config(const std::string& name) {
   // An installed etank reads the presets installed with it (<prefix>/share/etank/configs).
   if (auto installed = io::data_directory_near_program(ETANK_INSTALLED_CONFIGS_FROM_BIN)) return *installed / name;
   return std::filesystem::path(ETANK_CONFIG_DIR) / name;
+}
+
+// The command that runs this study again, with every setting spelled out: what `etank status` offers to resume.
+std::vector<std::string> resume_command(const ReproduceOptions& o, const experiments::PendulumStudyOptions& p) {
+  std::vector<std::string> args{"reproduce", "pendulum", "--profile", o.profile, "--seeds", o.seeds.empty() ? p.profile.default_seeds : o.seeds,
+                                "--config", std::filesystem::absolute(p.config_path).string(), "--out",
+                                std::filesystem::absolute(p.out_dir).string()};
+  if (!o.agents.empty()) args.insert(args.end(), {"--agents", o.agents});
+  for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+  if (o.margin != 0.0) args.insert(args.end(), {"--margin", fmt::format("{}", o.margin)});
+  const auto launch = launcher_arguments(o.launch);
+  args.insert(args.end(), launch.begin(), launch.end());
+  return args;
 }
 
 void run(const ReproduceOptions& o) {
@@ -40,9 +54,10 @@ void run(const ReproduceOptions& o) {
   options.agents = experiments::parse_agent_list(o.agents);
   options.config_path = o.config.empty() ? default_config("pendulum.yaml") : std::filesystem::path(o.config);
   options.out_dir = o.out;
-  options.jobs = o.jobs;
   options.margin = o.margin;
-  experiments::run_pendulum_study(options);
+  options.command = resume_command(o, options);
+  auto launcher = make_launcher(o.launch);
+  if (experiments::run_pendulum_study(options, *launcher) == experiments::LaunchOutcome::submitted) return;
   fmt::print("figures: {}\nsummary: {}\n", (options.out_dir / "figures").string(),
              (options.out_dir / "summary.md").string());
 }
@@ -62,12 +77,10 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
   cmd->add_option("--set", o->overrides,
                   "Override a training config value for every run, after the profile's: section.key=value "
                   "(repeatable; recorded in study.json, so a resumed study must repeat it)");
-  cmd->add_option("--jobs", o->jobs, "Seeds trained in parallel processes")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
   cmd->add_option("--margin", o->margin, "e0 = e*(φ∞)·(1 + margin) for φ_e0 (the paper: 0)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  add_launcher_options(cmd, o->launch);
   cmd->callback([o] { run(*o); });
 }
 

@@ -17,6 +17,7 @@
 #include "cli/validators.hpp"
 #include "config/train_config.hpp"
 #include "io/error.hpp"
+#include "experiments/study_files.hpp"
 #include "io/output_dir.hpp"
 #include "rl/run_files.hpp"
 #include "rl/trainer.hpp"
@@ -35,6 +36,8 @@ struct TrainCommandOptions {
   std::vector<std::string> overrides;
   bool no_buffer_checkpoint = false;
   bool overwrite = false;
+  std::string tank_init_from;     // a task-energy output directory: e0 = its recommended e0 × scale
+  double tank_init_scale = 1.0;
   EnvOptions env;
 };
 
@@ -47,6 +50,8 @@ const std::vector<std::string> kSettingFlags = {"--config",
                                                 "--env",
                                                 "--tank",
                                                 "--tank-init",
+                                                "--tank-init-from",
+                                                "--tank-init-scale",
                                                 "--tank-threshold",
                                                 "--tank-rule",
                                                 "--tank-max",
@@ -93,10 +98,19 @@ config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* comma
   return c;
 }
 
+// e0 from a task-energy run (how a study hands e*(φ∞) to φ_e0 without knowing it when it plans the runs).
+double initial_energy_from(const TrainCommandOptions& o, CLI::App* command) {
+  if (given(command, "--tank-init"))
+    throw UserError("--tank-init and --tank-init-from both set e0: give one of them");
+  return o.tank_init_scale * experiments::read_recommended_initial_energy(o.tank_init_from);
+}
+
 // The config file with --set, then the explicit flags on top: the whole run, environment included.
 config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* command) {
   if (o.config_path.empty()) throw UserError("--config FILE is required (or --resume RUN_DIR)");
   if (o.out.empty()) throw UserError("--out DIR is required (the run directory to create)");
+  if (given(command, "--tank-init-scale") && !given(command, "--tank-init-from"))
+    throw UserError("--tank-init-scale scales the e0 of --tank-init-from DIR: give that too");
   config::TrainConfig c = config::load_train_config(o.config_path, o.overrides);
   if (o.seed) c.run.seed = *o.seed;
   if (o.threads) c.run.threads = *o.threads;
@@ -109,6 +123,7 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   const stack::EnvConfig flags = to_env_config(o.env);
   if (given(command, "--tank")) c.tank.mode = flags.tank_mode;
   if (given(command, "--tank-init")) c.tank.initial_energy_j = o.env.tank_init_j;
+  if (given(command, "--tank-init-from")) c.tank.initial_energy_j = initial_energy_from(o, command);
   if (given(command, "--tank-threshold")) c.tank.threshold_j = o.env.tank_threshold_j;
   if (given(command, "--tank-rule")) c.tank.rule = flags.tank.rule;
   if (given(command, "--tank-max")) c.tank.max_energy_j = o.env.tank_max_j;
@@ -203,6 +218,11 @@ void add_train_command(CLI::App& app) {
   train->add_flag("--no-buffer-checkpoint", options->no_buffer_checkpoint,
                   "Do not save the replay buffer with the latest checkpoint");
   add_env_options(*train, options->env, EnvFlagSet::train);
+  train->add_option("--tank-init-from", options->tank_init_from,
+                    "e0 = the recommended e0 in DIR/task_energy.json (written by etank task-energy --out DIR)");
+  train->add_option("--tank-init-scale", options->tank_init_scale, "Multiplies the e0 of --tank-init-from")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   train->callback([options, train] { run_train(*options, train); });
 }
 

@@ -3,6 +3,17 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(etank_experiments
   jobs.cpp
+  run_metrics.cpp
+  command_output.cpp
+  study_plan.cpp
+  study_files.cpp
+  study_identity.cpp
+  study_status.cpp
+  task_runner.cpp
+  local_launcher.cpp
+  slurm_launcher.cpp
+  sweep_study.cpp
+  sweep_report.cpp
   pendulum_report.cpp
   pendulum_study.cpp
   pendulum_profiles.cpp

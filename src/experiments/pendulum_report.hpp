@@ -10,9 +10,6 @@
 
 namespace etank::experiments {
 
-// The e0 a task-energy run recommends (task_energy.json); throws UserError if missing or malformed.
-double read_recommended_initial_energy(const std::filesystem::path& task_energy_dir);
-
 // Per-agent numbers behind the paper's claims, per seed (the claims' inputs, and what only the summary shows).
 struct AgentSummary {
   AgentFigures figures;                               // see pendulum_claims.hpp

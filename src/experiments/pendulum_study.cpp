@@ -8,13 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <system_error>
-#include <thread>
 
-#include "experiments/jobs.hpp"
+#include "experiments/study_files.hpp"
+#include "experiments/study_identity.hpp"
 #include "experiments/pendulum_report.hpp"
-#include "io/atomic_file.hpp"
 #include "io/error.hpp"
-#include "io/output_dir.hpp"
 
 namespace etank::experiments {
 
@@ -69,167 +67,109 @@ json study_identity(const PendulumStudyOptions& o) {
           {"overrides", o.profile.overrides}, {"inference_episodes", o.profile.inference_episodes}};
 }
 
-// A study directory is either new, or holds this very study (then it resumes), or is refused.
-void claim_study_dir(const PendulumStudyOptions& o) {
-  const fs::path identity_path = o.out_dir / "study.json";
-  const json identity = study_identity(o);
-  if (fs::exists(identity_path)) {
-    json existing;
-    try {
-      std::ifstream(identity_path) >> existing;
-    } catch (const std::exception&) {
-      throw UserError(identity_path.string() + " is not valid JSON: is this a study directory?");
-    }
-    if (existing != identity) {
-      throw UserError(o.out_dir.string() + " holds a different study (" + existing.dump() +
-                      "); choose another --out");
-    }
-    return;
-  }
-  if (io::directory_has_entries(o.out_dir)) {
-    throw UserError(o.out_dir.string() + " is not empty and holds no pendulum study; choose another --out");
-  }
-  std::error_code error;
-  fs::create_directories(o.out_dir, error);
-  if (error) throw UserError("cannot create " + o.out_dir.string() + ": " + error.message());
-  io::write_file_atomic(identity_path, identity.dump(2) + "\n");
-}
-
-struct StageContext {
-  const PendulumStudyOptions& options;
-  fs::path etank;
-  std::string blas_threads;  // so that parallel seeds do not oversubscribe the cores
-};
-
 fs::path run_dir(const PendulumStudyOptions& o, const std::string& stage, const std::string& agent,
                  std::uint64_t seed) {
   return o.out_dir / stage / agent / fmt::format("seed_{}", seed);
 }
 
-fs::path done_marker(const fs::path& dir) { return dir.parent_path() / ("." + dir.filename().string() + ".done"); }
-
-Job make_job(const StageContext& c, std::string name, std::vector<std::string> args) {
-  args.insert(args.begin(), c.etank.string());
-  std::string log_name = name;
-  for (char& ch : log_name) ch = (ch == ' ') ? '_' : ch;
-  return Job{std::move(name), std::move(args), c.options.out_dir / "logs" / (log_name + ".log"),
-             {"OPENBLAS_NUM_THREADS=" + c.blas_threads}};
-}
-
-// Runs the jobs whose output is not yet complete; a failed job stops the study with its log's tail.
-void run_stage(const StageContext& c, const std::string& title, std::vector<std::pair<Job, fs::path>> work) {
-  std::vector<Job> pending;
-  std::vector<fs::path> outputs;
-  for (auto& [job, output] : work) {
-    if (fs::exists(done_marker(output))) continue;
-    pending.push_back(job);
-    outputs.push_back(output);
-  }
-  if (pending.empty()) {
-    fmt::print("[{}] already done\n", title);
-    return;
-  }
-  fmt::print("[{}] {} job(s), {} in parallel\n", title, pending.size(), c.options.jobs);
-  std::fflush(stdout);
-  const auto results = run_jobs(pending, c.options.jobs, [](const JobResult& r) {
-    fmt::print("  {} {} ({:.0f} s)\n", r.exit_code == 0 ? "done  " : "FAILED", r.name, r.wall_s);
-    std::fflush(stdout);
-  });
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    if (results[i].exit_code != 0) {
-      throw UserError(fmt::format("study stage '{}' failed: {} exited with {}: {} (log: {})", title,
-                                  results[i].name, results[i].exit_code, log_tail(pending[i].log_path, 2),
-                                  pending[i].log_path.string()));
+// One training run per seed. It is resumed from its checkpoints when it has any; φ_e0's e0 is read from the
+// task-energy stage's file when the run starts, so the plan is complete before any stage has run.
+StudyStage train_stage(const PendulumStudyOptions& o, const std::string& agent, const std::string& tank_mode,
+                       std::vector<std::string> after) {
+  StudyStage stage{"train " + agent, {}, std::move(after)};
+  for (auto seed : o.seeds) {
+    const fs::path dir = run_dir(o, "train", agent, seed);
+    std::vector<std::string> args{"train", "--config", o.config_path.string(), "--out", dir.string(),
+                                  "--seed", std::to_string(seed)};
+    for (const auto& override_text : o.profile.overrides) args.insert(args.end(), {"--set", override_text});
+    args.insert(args.end(), {"--tank", tank_mode});
+    // The authors clipped normalised observations at 1 except with the tank level in the observation.
+    if (tank_mode == "extended_state") args.insert(args.end(), {"--set", "normalization.observation_clip=.inf"});
+    if (tank_mode != "off") {
+      args.insert(args.end(),
+                  {"--tank-init-from", run_dir(o, "task_energy", kAgentUnconstrained, seed).string()});
     }
-    io::write_file_atomic(done_marker(outputs[i]), "");
+    stage.tasks.push_back({fmt::format("train {} seed {}", agent, seed), dir, args, {"train", "--resume", dir.string()}});
   }
+  return stage;
 }
 
-std::vector<std::string> train_args(const StageContext& c, const fs::path& dir, std::uint64_t seed) {
-  // An interrupted run resumes from its latest checkpoint; a run killed before its first one restarts.
-  if (fs::exists(dir / "checkpoints")) return {"train", "--resume", dir.string()};
-  std::error_code ignored;
-  fs::remove_all(dir, ignored);
-  std::vector<std::string> args{"train", "--config", c.options.config_path.string(), "--out", dir.string(),
-                                "--seed", std::to_string(seed)};
-  for (const auto& o : c.options.profile.overrides) {
-    args.push_back("--set");
-    args.push_back(o);
-  }
-  return args;
-}
-
-void train_agents(const StageContext& c, const std::string& agent, const std::string& tank_mode) {
-  std::vector<std::pair<Job, fs::path>> work;
-  for (auto seed : c.options.seeds) {
-    const fs::path dir = run_dir(c.options, "train", agent, seed);
-    auto args = train_args(c, dir, seed);
-    if (args[1] != "--resume") {
-      args.insert(args.end(), {"--tank", tank_mode});
-      // The authors clipped normalised observations at 1 except with the tank level in the observation.
-      if (tank_mode == "extended_state") args.insert(args.end(), {"--set", "normalization.observation_clip=.inf"});
-      if (tank_mode != "off") {
-        const double e0 = read_recommended_initial_energy(run_dir(c.options, "task_energy", kAgentUnconstrained, seed));
-        args.insert(args.end(), {"--tank-init", fmt::format("{}", e0)});
-      }
-    }
-    work.emplace_back(make_job(c, fmt::format("train {} seed {}", agent, seed), args), dir);
-  }
-  run_stage(c, "train " + agent, std::move(work));
-}
-
-// A job that runs an agent's trained policy in inference: `command` is task-energy or evaluate. Its output
+// A task that runs an agent's trained policy in inference: `command` is task-energy or evaluate. Its output
 // directory is written atomically by the command, so an unfinished one is simply removed and redone.
-std::pair<Job, fs::path> inference_job(const StageContext& c, const std::string& command, const std::string& stage,
-                                       const std::string& agent, std::uint64_t seed, std::uint64_t seed_offset,
-                                       std::vector<std::string> extra_args) {
-  const fs::path dir = run_dir(c.options, stage, agent, seed);
-  std::error_code ignored;
-  if (!fs::exists(done_marker(dir))) fs::remove_all(dir, ignored);
-  std::vector<std::string> args{command, "--env", "pendulum", "--policy",
-                                run_dir(c.options, "train", agent, seed).string(), "--episodes",
-                                std::to_string(c.options.profile.inference_episodes), "--seed",
+StudyTask inference_task(const PendulumStudyOptions& o, const std::string& command, const std::string& stage,
+                         const std::string& agent, std::uint64_t seed, std::uint64_t seed_offset,
+                         std::vector<std::string> extra_args) {
+  const fs::path dir = run_dir(o, stage, agent, seed);
+  std::vector<std::string> args{command, "--env", "pendulum", "--policy", run_dir(o, "train", agent, seed).string(),
+                                "--episodes", std::to_string(o.profile.inference_episodes), "--seed",
                                 std::to_string(seed_offset + seed), "--out", dir.string()};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
-  return {make_job(c, fmt::format("{} {} seed {}", command, agent, seed), args), dir};
+  return {fmt::format("{} {} seed {}", command, agent, seed), dir, args, {}};
 }
 
-void measure_task_energy(const StageContext& c, const std::string& agent) {
-  std::vector<std::pair<Job, fs::path>> work;
-  for (auto seed : c.options.seeds) {
-    work.push_back(inference_job(c, "task-energy", "task_energy", agent, seed, 1000,
-                                 {"--margin", fmt::format("{}", c.options.margin)}));
+StudyStage task_energy_stage(const PendulumStudyOptions& o) {
+  StudyStage stage{std::string("task energy ") + kAgentUnconstrained, {}, {std::string("train ") + kAgentUnconstrained}};
+  for (auto seed : o.seeds) {
+    stage.tasks.push_back(inference_task(o, "task-energy", "task_energy", kAgentUnconstrained, seed, 1000,
+                                         {"--margin", fmt::format("{}", o.margin)}));
   }
-  run_stage(c, "task energy " + agent, std::move(work));
+  return stage;
 }
 
-void evaluate_agents(const StageContext& c) {
-  std::vector<std::pair<Job, fs::path>> work;
-  for (const auto& agent : c.options.agents) {
-    for (auto seed : c.options.seeds) {
+StudyStage evaluate_stage(const PendulumStudyOptions& o, std::vector<std::string> after) {
+  StudyStage stage{"evaluate", {}, std::move(after)};
+  for (const auto& agent : o.agents) {
+    for (auto seed : o.seeds) {
       // Tank off: the inference curves show the energy each policy really spends (ê_k), unclipped.
-      work.push_back(inference_job(c, "evaluate", "eval", agent, seed, 2000, {"--tank", "off", "--log-steps"}));
+      stage.tasks.push_back(inference_task(o, "evaluate", "eval", agent, seed, 2000, {"--tank", "off", "--log-steps"}));
     }
   }
-  run_stage(c, "evaluate", std::move(work));
+  return stage;
 }
 
 }  // namespace
 
-void run_pendulum_study(const PendulumStudyOptions& options) {
+StudyPlan pendulum_study_plan(const PendulumStudyOptions& o) {
+  StudyPlan plan{fs::absolute(o.out_dir), o.command, {}};
+  const std::string task_energy = std::string("task energy ") + kAgentUnconstrained;
+  plan.stages.push_back(train_stage(o, kAgentUnconstrained, "off", {}));
+  plan.stages.push_back(task_energy_stage(o));
+  std::vector<std::string> trained{std::string("train ") + kAgentExtendedTermination};
+  plan.stages.push_back(train_stage(o, kAgentExtendedTermination, "extended_termination", {task_energy}));
+  if (std::find(o.agents.begin(), o.agents.end(), kAgentExtendedState) != o.agents.end()) {
+    plan.stages.push_back(train_stage(o, kAgentExtendedState, "extended_state", {task_energy}));
+    trained.push_back(std::string("train ") + kAgentExtendedState);
+  }
+  plan.stages.push_back(evaluate_stage(o, trained));
+  plan.stages.push_back(
+      {"report", {{"report", plan.study_dir / "summary.md", {"report", plan.study_dir.string()}, {}}}, {"evaluate"}});
+  return plan;
+}
+
+LaunchOutcome run_pendulum_study(const PendulumStudyOptions& options, Launcher& launcher) {
   if (options.seeds.empty()) throw UserError("--seeds: at least one seed is needed");
   if (!fs::exists(options.config_path)) throw UserError("config file " + options.config_path.string() + " not found");
-  claim_study_dir(options);
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
-  const StageContext context{options, current_executable(), std::to_string(std::max(1, cores / options.jobs))};
-  train_agents(context, kAgentUnconstrained, "off");
-  measure_task_energy(context, kAgentUnconstrained);
-  train_agents(context, kAgentExtendedTermination, "extended_termination");
-  if (std::find(options.agents.begin(), options.agents.end(), kAgentExtendedState) != options.agents.end()) {
-    train_agents(context, kAgentExtendedState, "extended_state");
+  launcher.check();
+  claim_study_dir(options.out_dir, study_identity(options));
+  return launcher.launch(pendulum_study_plan(options));
+}
+
+PendulumStudyOptions pendulum_study_from_dir(const fs::path& study_dir) {
+  const json identity = read_study_identity(study_dir);
+  PendulumStudyOptions o;
+  try {
+    o.profile = pendulum_profile(identity.at("profile").get<std::string>());
+    o.profile.overrides = identity.at("overrides").get<std::vector<std::string>>();
+    o.profile.inference_episodes = identity.at("inference_episodes").get<int>();
+    o.seeds = identity.at("seeds").get<std::vector<std::uint64_t>>();
+    o.agents = identity.at("agents").get<std::vector<std::string>>();
+    o.margin = identity.at("margin").get<double>();
+    o.config_path = identity.at("config").get<std::string>();
+  } catch (const json::exception& e) {
+    throw UserError((study_dir / "study.json").string() + " is not a Pendulum study: " + e.what());
   }
-  evaluate_agents(context);
-  write_pendulum_report(options);
+  o.out_dir = study_dir;
+  return o;
 }
 
 }  // namespace etank::experiments

@@ -1,14 +1,17 @@
 #pragma once
 // The paper's Pendulum study (Sec. V-B, Fig. 6a–d): train φ∞ (tank off, energy measured), measure its task
 // energy e* in inference, train φ_e0 with Extended Termination and e0 = that e*, evaluate both, and report.
-// Every stage is an `etank` command run as a child process (seeds in parallel), writing ordinary run
-// directories under the study directory, so an interrupted study resumes where it stopped.
+// The study is a plan (study_plan.hpp) of ordinary `etank` commands writing run directories under the study
+// directory; a launcher runs it (local processes, seeds in parallel, or Slurm arrays), and an interrupted or
+// failed study resumes where it stopped.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "experiments/launcher.hpp"
 #include "experiments/pendulum_profiles.hpp"
+#include "experiments/study_plan.hpp"
 
 namespace etank::experiments {
 
@@ -23,7 +26,7 @@ struct PendulumStudyOptions {
   std::vector<std::string> agents;       // always starts with phi_inf, phi_e0
   std::filesystem::path config_path;     // configs/pendulum.yaml (Table I)
   std::filesystem::path out_dir;
-  int jobs = 2;                          // parallel child processes
+  std::vector<std::string> command;      // the etank arguments that run (and resume) this study
   double margin = 0.0;                   // e0 = e*(φ∞)·(1 + margin); the paper uses e0 = e*
 };
 
@@ -31,8 +34,15 @@ struct PendulumStudyOptions {
 std::vector<std::uint64_t> parse_seed_list(const std::string& text);
 std::vector<std::string> parse_agent_list(const std::string& text);
 
-// Runs (or resumes) every stage, then writes figures/, summary.json and summary.md. Throws UserError when a
-// stage fails (with the tail of its log) or the directory holds a different study.
-void run_pendulum_study(const PendulumStudyOptions& options);
+// The stages: train φ∞ → task energy → train φ_e0 (and φ_e0 Extended State) → evaluate → report.
+StudyPlan pendulum_study_plan(const PendulumStudyOptions& options);
+
+// Claims the study directory and runs (or resumes, or submits) every stage; the last writes figures/,
+// summary.json and summary.md. Throws UserError when a stage fails (with the tail of its log), the launcher
+// cannot run, or the directory holds a different study.
+LaunchOutcome run_pendulum_study(const PendulumStudyOptions& options, Launcher& launcher);
+
+// The options a study directory was made with (its study.json), e.g. to write its report again.
+PendulumStudyOptions pendulum_study_from_dir(const std::filesystem::path& study_dir);
 
 }  // namespace etank::experiments

@@ -11,3 +11,6 @@ if(TARGET etank_rl)
     LIBS etank_io nlohmann_json::nlohmann_json)
   add_dependencies(pendulum_study_test etank)
 endif()
+etank_add_test(study_plan_test
+  SOURCES study_plan_test.cpp
+  LIBS etank_experiments)

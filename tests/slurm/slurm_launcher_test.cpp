@@ -1,0 +1,168 @@
+// The Slurm launcher against a real single-node cluster (scripts/slurm-start; scripts/test starts one and
+// sets ETANK_SLURM_REQUIRED=1 so that a missing cluster fails instead of skipping): the smoke study through
+// sbatch gives the files the local launcher gives; a 2 × 2 sweep runs through it; a failed task cancels its
+// dependents, `etank status` names it and its log, and submitting again resumes without redoing work.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "../cli/cli_runner.hpp"
+
+namespace etank {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing_support::run_command;
+using testing_support::run_etank;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json read_json(const fs::path& p) { return json::parse(read(p)); }
+
+// tank.initial_energy_j as a training run recorded it in its config.yaml [J].
+double initial_energy_in(const fs::path& config) {
+  const std::string text = read(config);
+  const auto at = text.find("initial_energy_j:");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(text.substr(at + std::string("initial_energy_j:").size()));
+}
+
+class SlurmLauncher : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (run_command("sinfo --noheader --format=%t").exit_code != 0) {
+      const char* required = std::getenv("ETANK_SLURM_REQUIRED");
+      if (required && std::string(required) == "1") FAIL() << "no Slurm cluster reachable (scripts/slurm-start)";
+      GTEST_SKIP() << "no Slurm cluster reachable; start one with scripts/slurm-start";
+    }
+    dir_ = fs::temp_directory_path() / ("etank_slurm_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (dir_.empty()) return;
+    // A test that failed half-way leaves no job behind: cancel what its studies recorded.
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      if (!fs::exists(entry.path() / "slurm.json")) continue;
+      const json record = read_json(entry.path() / "slurm.json");
+      for (const auto& item : record.items()) run_command("scancel " + item.value().get<std::string>());
+    }
+    fs::remove_all(dir_);
+  }
+  static std::string study(const fs::path& out, const std::string& seeds) {
+    return "reproduce pendulum --profile smoke --seeds " + seeds + " --out " + out.string();
+  }
+  // Waits until none of this study's jobs is in the queue.
+  static void wait_for_queue_to_drain(const fs::path& out) {
+    const json record = read_json(out / "slurm.json");
+    for (int tries = 0; tries < 600; ++tries) {
+      bool any = false;
+      for (const auto& item : record.items()) {
+        const std::string id = item.value().get<std::string>();
+        any |= run_command("squeue --noheader --me --format=%F | grep -qx " + id).exit_code == 0;
+      }
+      if (!any) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    FAIL() << "the study's jobs did not leave the queue within 5 min";
+  }
+  fs::path dir_;
+};
+
+TEST_F(SlurmLauncher, SmokeStudyThroughSbatchGivesTheLocalLaunchersFiles) {
+  const auto local = run_etank(study(dir_ / "local", "0") + " --jobs 2");
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  const auto slurm = run_etank(study(dir_ / "slurm", "0") + " --launcher slurm --wait");
+  ASSERT_EQ(slurm.exit_code, 0) << slurm.output;
+  EXPECT_NE(slurm.output.find("[train phi_inf] submitted job"), std::string::npos) << slurm.output;
+  EXPECT_EQ(read_json(dir_ / "local" / "summary.json"), read_json(dir_ / "slurm" / "summary.json"));
+  for (const char* file : {"eval/phi_inf/seed_0/steps.csv", "eval/phi_e0/seed_0/steps.csv",
+                           "eval/phi_e0/seed_0/episodes.csv", "train/phi_e0/seed_0/config.yaml"}) {
+    EXPECT_EQ(read(dir_ / "local" / file), read(dir_ / "slurm" / file)) << file;
+  }
+  // One log per task in the study directory, and the scheduler's own output beside them.
+  EXPECT_TRUE(fs::exists(dir_ / "slurm" / "logs" / "train_phi_e0_seed_0.log"));
+  EXPECT_TRUE(fs::exists(dir_ / "slurm" / "logs" / "slurm" / "train_phi_e0-0.out"));
+  const auto status = run_etank("status " + (dir_ / "slurm").string());
+  EXPECT_NE(status.output.find("6 of 6 tasks done"), std::string::npos) << status.output;
+}
+
+TEST_F(SlurmLauncher, ATwoByTwoSweepRunsThroughSlurm) {
+  const fs::path out = dir_ / "sweep";
+  const auto r = run_etank("sweep --profile smoke --seeds 0 --config " + std::string(ETANK_SOURCE_DIR) +
+                           "/configs/pendulum.yaml --grid sac.actor_lr=0.001,0.003 --e0-scale 0.5,1 --out " +
+                           out.string() + " --launcher slurm --wait");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json summary = read_json(out / "summary.json");
+  ASSERT_EQ(summary.at("points").size(), 2u);
+  for (const auto& point : summary.at("points")) {
+    ASSERT_EQ(point.at("phi_e0").size(), 2u);
+    // Each φ_e0 trained with e0 = scale × e* measured for its own point's φ∞ (task energy, margin 0).
+    const std::string name = point.at("name").get<std::string>();
+    const double e_star = read_json(out / "task_energy" / "phi_inf" / name / "seed_0" / "task_energy.json")
+                              .at("task_energy_j")
+                              .get<double>();
+    for (const auto& at_scale : point.at("phi_e0")) {
+      const double scale = at_scale.at("scale").get<double>();
+      EXPECT_GT(e_star, 0.0);
+      EXPECT_DOUBLE_EQ(at_scale.at("e0_j").get<double>(), scale * e_star);
+      std::ostringstream scale_dir;
+      scale_dir << "scale_" << scale;
+      const fs::path config = out / "train" / "phi_e0" / name / scale_dir.str() / "seed_0" / "config.yaml";
+      EXPECT_NEAR(initial_energy_in(config), scale * e_star, 1e-12 * e_star) << config;
+    }
+  }
+  EXPECT_TRUE(fs::exists(out / "figures" / "sweep_return_vs_e0.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "sweep_task_energy_vs_e0.png"));
+}
+
+TEST_F(SlurmLauncher, AFailedTaskCancelsItsDependentsAndResubmittingResumes) {
+  const fs::path out = dir_ / "failing";
+  // Held at submission, so that the failure can be arranged before anything runs.
+  const auto held = run_etank(study(out, "0,1") + " --launcher slurm --slurm-arg=--hold");
+  ASSERT_EQ(held.exit_code, 0) << held.output;
+  const std::string record = read(out / "slurm.json");
+  const auto again = run_etank(study(out, "0,1") + " --launcher slurm --slurm-arg=--hold");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("[train phi_inf] already queued or running as job"), std::string::npos) << again.output;
+  EXPECT_EQ(read(out / "slurm.json"), record) << "a queued stage was submitted twice";
+
+  // seed 1's run directory looks resumable but is not a run: `train --resume` refuses it.
+  fs::create_directories(out / "train" / "phi_inf" / "seed_1" / "checkpoints");
+  const json jobs = json::parse(record);
+  for (const auto& item : jobs.items()) {
+    ASSERT_EQ(run_command("scontrol release " + item.value().get<std::string>()).exit_code, 0);
+  }
+  wait_for_queue_to_drain(out);
+  EXPECT_TRUE(fs::exists(out / "train" / "phi_inf" / ".seed_0.done"));
+  EXPECT_FALSE(fs::exists(out / "task_energy" / "phi_inf" / "seed_0")) << "a dependent of the failure ran";
+  const auto status = run_etank("status " + out.string());
+  EXPECT_NE(status.output.find("failed: train phi_inf seed 1"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("not a training run directory"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find((out / "logs" / "train_phi_inf_seed_1.log").string()), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("resume with: etank reproduce pendulum"), std::string::npos) << status.output;
+
+  const auto done_seed_0 = fs::last_write_time(out / "logs" / "train_phi_inf_seed_0.log");
+  fs::remove_all(out / "train" / "phi_inf" / "seed_1");
+  const auto resumed = run_etank(study(out, "0,1") + " --launcher slurm --wait");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(fs::last_write_time(out / "logs" / "train_phi_inf_seed_0.log"), done_seed_0) << "finished work was redone";
+  EXPECT_TRUE(fs::exists(out / "summary.md"));
+  EXPECT_NE(run_etank("status " + out.string()).output.find("11 of 11 tasks done"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace etank
