@@ -12,6 +12,7 @@
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
+#include "experiments/study_files.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
@@ -73,19 +74,19 @@ void run_task_energy(TaskEnergyOptions o) {
       {"task_energy_j", e_star},
       {"mean_j", estimator.mean_j()},
       {"p95_j", estimator.p95_j()},
-      {"recommended_initial_energy_j", tank::initial_energy_above(e_star, o.margin)},
+      {experiments::kRecommendedInitialEnergyKey, tank::initial_energy_above(e_star, o.margin)},
       {"platform", runtime::describe_platform()},
   };
   std::ostringstream episodes_csv;
   experiments::write_episodes_csv(episodes_csv, result);
   io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());
-  io::write_file_atomic(out.staging() / "task_energy.json", report.dump(2) + "\n");
+  io::write_file_atomic(out.staging() / experiments::kTaskEnergyFile, report.dump(2) + "\n");
   out.commit();
   fmt::print(
       "task energy of '{}' on {} over {} episodes: e* = {:.6f} J (mean {:.6f}, p95 {:.6f}); "
       "recommended e0 = {:.6f} J → {}\n",
       o.policy, o.env.env, o.episodes, e_star, estimator.mean_j(), estimator.p95_j(),
-      report["recommended_initial_energy_j"].get<double>(), o.out);
+      report[experiments::kRecommendedInitialEnergyKey].get<double>(), o.out);
 }
 
 }  // namespace

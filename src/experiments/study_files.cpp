@@ -71,12 +71,12 @@ std::optional<int> read_failed_exit_code(const fs::path& output) {
 }
 
 double read_recommended_initial_energy(const fs::path& task_energy_dir) {
-  const fs::path path = task_energy_dir / "task_energy.json";
+  const fs::path path = task_energy_dir / kTaskEnergyFile;
   std::ifstream in(path);
   if (!in) throw UserError("cannot read " + path.string() + " (did the task-energy stage run?)");
   try {
     const json j = json::parse(in);
-    return j.at("recommended_initial_energy_j").get<double>();
+    return j.at(kRecommendedInitialEnergyKey).get<double>();
   } catch (const json::exception& e) {
     throw UserError(path.string() + ": " + e.what());
   }

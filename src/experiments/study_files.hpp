@@ -28,6 +28,10 @@ std::optional<RunningMark> read_running_mark(const std::filesystem::path& output
 void mark_finished(const std::filesystem::path& output, int exit_code);  // done (0) or failed, running cleared
 std::optional<int> read_failed_exit_code(const std::filesystem::path& output);
 
+// What `etank task-energy --out DIR` writes and the φ_e0 runs read: DIR/task_energy.json, its key for e0.
+inline constexpr const char* kTaskEnergyFile = "task_energy.json";
+inline constexpr const char* kRecommendedInitialEnergyKey = "recommended_initial_energy_j";
+
 // task_energy.json's recommended e0 [J] (e* with the study's margin), as `etank task-energy --out DIR` wrote it.
 double read_recommended_initial_energy(const std::filesystem::path& task_energy_dir);
 
