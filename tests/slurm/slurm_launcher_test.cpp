@@ -1,7 +1,7 @@
 // The Slurm launcher against a real single-node cluster (scripts/slurm-start; scripts/test starts one and
-// sets ETANK_SLURM_REQUIRED=1 so that a missing cluster fails instead of skipping): the smoke study through
-// sbatch gives the files the local launcher gives; a 2 × 2 sweep runs through it; a failed task cancels its
-// dependents, `etank status` names it and its log, and submitting again resumes without redoing work.
+// sets ETANK_SLURM_REQUIRED=1 so that a missing cluster fails instead of skipping): a failed task cancels its
+// dependents, `etank status` names it and its log, submitting again resumes without redoing work, and the
+// study then holds the files the local launcher writes; a 2 × 2 sweep runs through it.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "../cli/cli_runner.hpp"
 
@@ -31,6 +32,25 @@ std::string read(const fs::path& p) {
 }
 
 json read_json(const fs::path& p) { return json::parse(read(p)); }
+
+// progress.csv without its wall-clock columns (wall time and rates differ between any two runs).
+std::string without_times(const std::string& csv) {
+  std::istringstream lines(csv);
+  std::string line, header, kept;
+  std::getline(lines, header);
+  std::vector<bool> drop;
+  std::string name;
+  std::istringstream names(header);
+  while (std::getline(names, name, ',')) drop.push_back(name.find("wall") != std::string::npos || name.find("per_s") != std::string::npos);
+  kept = header + "\n";
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    for (std::size_t i = 0; std::getline(fields, field, ','); ++i) kept += (i < drop.size() && drop[i]) ? "," : field + ",";
+    kept += "\n";
+  }
+  return kept;
+}
 
 // tank.initial_energy_j as a training run recorded it in its config.yaml [J].
 double initial_energy_in(const fs::path& config) {
@@ -81,24 +101,6 @@ class SlurmLauncher : public ::testing::Test {
   }
   fs::path dir_;
 };
-
-TEST_F(SlurmLauncher, SmokeStudyThroughSbatchGivesTheLocalLaunchersFiles) {
-  const auto local = run_etank(study(dir_ / "local", "0") + " --jobs 2");
-  ASSERT_EQ(local.exit_code, 0) << local.output;
-  const auto slurm = run_etank(study(dir_ / "slurm", "0") + " --launcher slurm --wait");
-  ASSERT_EQ(slurm.exit_code, 0) << slurm.output;
-  EXPECT_NE(slurm.output.find("[train phi_inf] submitted job"), std::string::npos) << slurm.output;
-  EXPECT_EQ(read_json(dir_ / "local" / "summary.json"), read_json(dir_ / "slurm" / "summary.json"));
-  for (const char* file : {"eval/phi_inf/seed_0/steps.csv", "eval/phi_e0/seed_0/steps.csv",
-                           "eval/phi_e0/seed_0/episodes.csv", "train/phi_e0/seed_0/config.yaml"}) {
-    EXPECT_EQ(read(dir_ / "local" / file), read(dir_ / "slurm" / file)) << file;
-  }
-  // One log per task in the study directory, and the scheduler's own output beside them.
-  EXPECT_TRUE(fs::exists(dir_ / "slurm" / "logs" / "train_phi_e0_seed_0.log"));
-  EXPECT_TRUE(fs::exists(dir_ / "slurm" / "logs" / "slurm" / "train_phi_e0-0.out"));
-  const auto status = run_etank("status " + (dir_ / "slurm").string());
-  EXPECT_NE(status.output.find("6 of 6 tasks done"), std::string::npos) << status.output;
-}
 
 TEST_F(SlurmLauncher, ATwoByTwoSweepRunsThroughSlurm) {
   const fs::path out = dir_ / "sweep";
@@ -162,6 +164,18 @@ TEST_F(SlurmLauncher, AFailedTaskCancelsItsDependentsAndResubmittingResumes) {
   EXPECT_EQ(fs::last_write_time(out / "logs" / "train_phi_inf_seed_0.log"), done_seed_0) << "finished work was redone";
   EXPECT_TRUE(fs::exists(out / "summary.md"));
   EXPECT_NE(run_etank("status " + out.string()).output.find("11 of 11 tasks done"), std::string::npos);
+
+  // Through sbatch, failure and resubmission included, a seed's files are those the local launcher writes.
+  const fs::path local = dir_ / "local";
+  const auto r = run_etank(study(local, "0") + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"eval/phi_inf/seed_0/steps.csv", "eval/phi_e0/seed_0/steps.csv",
+                           "eval/phi_e0/seed_0/episodes.csv", "train/phi_e0/seed_0/config.yaml",
+                           "train/phi_e0/seed_0/progress.csv"}) {
+    EXPECT_EQ(without_times(read(local / file)), without_times(read(out / file))) << file;
+  }
+  EXPECT_TRUE(fs::exists(out / "logs" / "train_phi_e0_seed_0.log"));  // one log per task, in the study
+  EXPECT_TRUE(fs::exists(out / "logs" / "slurm" / "train_phi_e0-0.out"));  // and what Slurm's task printed
 }
 
 }  // namespace
