@@ -96,7 +96,7 @@ auto parsed_flag(const char* flag, Parse parse, const std::string& text) {
   }
 }
 
-stack::EnvConfig to_env_config(const EnvOptions& options) {
+stack::EnvConfig to_env_config(const EnvOptions& options, TankFlagCheck check) {
   stack::EnvConfig config;
   config.name = options.env;
   config.tank_mode = parsed_flag("--tank", tank::parse_tank_mode, options.tank_mode);
@@ -110,7 +110,7 @@ stack::EnvConfig to_env_config(const EnvOptions& options) {
   config.tank.power_limit_w = options.tank_power_limit_w;
   config.tank.refill_stop_j = options.tank_refill_stop_j;
   try {
-    tank::validate(config.tank);
+    if (check == TankFlagCheck::alone) tank::validate(config.tank);
   } catch (const std::invalid_argument& error) {
     throw UserError(fmt::format(
         "--tank-init/--tank-threshold/--tank-max/--tank-smooth-band/--tank-power-limit/--tank-refill-stop: {}",

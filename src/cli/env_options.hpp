@@ -41,7 +41,12 @@ enum class EnvFlagSet {
 void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set);
 
 // Throws UserError naming the flag and its value.
-stack::EnvConfig to_env_config(const EnvOptions& options);
+// Whether the tank flags are checked on their own (evaluate, task-energy: the flags are the whole tank) or
+// only once merged into a config file's tank (train: `--tank-refill-stop` is valid when the file says
+// `rule: exact`, so its check belongs to the merged config's validation).
+enum class TankFlagCheck { alone, after_merging };
+
+stack::EnvConfig to_env_config(const EnvOptions& options, TankFlagCheck check = TankFlagCheck::alone);
 
 nlohmann::json to_json(const EnvOptions& options);
 

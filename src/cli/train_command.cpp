@@ -119,8 +119,9 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   if (given(command, "--force")) c.env.force = o.env.force;
   if (given(command, "--force-periodic")) c.env.periodic_force = o.env.periodic_force;
   if (given(command, "--passivity-tol")) c.env.passivity_tolerance_j = o.env.passivity_tolerance_j;
-  // The tank flags are checked by the same conversion `etank evaluate` uses, then taken over.
-  const stack::EnvConfig flags = to_env_config(o.env);
+  // The tank flags are parsed by the conversion `etank evaluate` uses, taken over, and checked with the rest
+  // of the config by config::validate (so that they may rely on the file's values, e.g. its update rule).
+  const stack::EnvConfig flags = to_env_config(o.env, TankFlagCheck::after_merging);
   if (given(command, "--tank")) c.tank.mode = flags.tank_mode;
   if (given(command, "--tank-init")) c.tank.initial_energy_j = o.env.tank_init_j;
   if (given(command, "--tank-init-from")) c.tank.initial_energy_j = initial_energy_from(o, command);

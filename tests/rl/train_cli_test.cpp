@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "../cli/cli_runner.hpp"
 #include "io/csv.hpp"
@@ -112,6 +113,22 @@ TEST_F(TrainCliTest, ResumingACompleteRunSaysSoAndChangesNothing) {
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("already complete (2 of 2 training episodes)"), std::string::npos) << result.output;
   EXPECT_EQ(fs::last_write_time(run_dir() / "progress.csv"), before);
+}
+
+// Tank flags on train are checked with the config they are merged into: a refill stop needs the exact rule,
+// which the config file may give.
+TEST_F(TrainCliTest, TankFlagsAreCheckedWithTheConfigTheyJoin) {
+  const std::string base = "train --config " + kConfig + " --set schedule.training_episodes=1" + kSchedule +
+                           " --tank-refill-stop 4 --out ";
+  const fs::path exact = root_ / "refill_stop_exact";
+  const auto result = run_etank(base + exact.string() + " --set tank.rule=exact");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream config(exact / "config.yaml");
+  const std::string text((std::istreambuf_iterator<char>(config)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("refill_stop_j: 4"), std::string::npos) << text;
+  const fs::path no_refill = root_ / "refill_stop_no_refill";
+  EXPECT_NE(expect_one_line_error(base + no_refill.string()).find("tank.refill_stop_j"), std::string::npos);
+  EXPECT_FALSE(fs::exists(no_refill));
 }
 
 TEST_F(TrainCliTest, OverwriteReplacesATrainingRunAndNothingElse) {
