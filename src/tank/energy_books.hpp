@@ -19,43 +19,66 @@
 
 namespace etank::tank {
 
+/// The three books of one tank (or one port). All members are inline, never allocate, and throw only
+/// std::overflow_error (for an energy that cannot be booked, or past the capacity of 2⁶² J).
 class EnergyBooks {
  public:
+  /// An energy in units of 2⁻⁶⁴ J.
   __extension__ typedef __int128 Quanta;  // GCC/Clang builtin; __extension__ keeps -Wpedantic builds quiet
-  static constexpr double kQuantaPerJoule = 0x1p64;
+  static constexpr double kQuantaPerJoule = 0x1p64;  ///< 2⁶⁴ quanta per joule
 
-  // Books an outflow of energy_j >= 0 [J] (rounded up to a whole quantum); returns the booked energy [J].
-  // Throws std::overflow_error for a negative, non-finite or absurd (> 2⁶² J) energy.
-  double draw(double energy_j) {
-    double booked_j;
-    const Quanta q = quanta_of(energy_j, /*round_up=*/true, booked_j);
-    spent_ += q;
-    change_ -= q;
+  /// An energy converted to quanta once, so that the same energy can be booked in several books (a port's
+  /// and its tank's) with one conversion and the same rounding in each.
+  struct Booking {
+    Quanta quanta;
+    double joules;  // the booked energy [J], exact
+  };
+  /// energy_j >= 0 [J] as an outflow (rounded up) or an inflow (rounded down). \throws std::overflow_error
+  /// for a negative, non-finite or absurd (> 2⁶² J) energy.
+  static Booking outflow(double energy_j) {
+    Booking booking;
+    booking.quanta = quanta_of(energy_j, /*round_up=*/true, booking.joules);
+    return booking;
+  }
+  static Booking inflow(double energy_j) {
+    Booking booking;
+    booking.quanta = quanta_of(energy_j, /*round_up=*/false, booking.joules);
+    return booking;
+  }
+  /// Books a converted outflow (draw) or inflow (refill). \return its energy [J].
+  /// \throws std::overflow_error past capacity.
+  double draw(const Booking& booking) {
+    spent_ += booking.quanta;
+    change_ -= booking.quanta;
     if (spent_ > kBookCapacity) overflow();
-    return booked_j;
+    return booking.joules;
   }
-  // Books an inflow of energy_j >= 0 [J] (rounded down); returns the booked energy [J].
-  double refill(double energy_j) {
-    double booked_j;
-    const Quanta q = quanta_of(energy_j, /*round_up=*/false, booked_j);
-    refilled_ += q;
-    change_ += q;
+  double refill(const Booking& booking) {
+    refilled_ += booking.quanta;
+    change_ += booking.quanta;
     if (refilled_ > kBookCapacity) overflow();
-    return booked_j;
+    return booking.joules;
   }
 
-  // In joules, rounded to within one unit in the last place (exactly rounded below 0.5 J).
+  /// Books an outflow of energy_j >= 0 [J] (rounded up to a whole quantum). \return the booked energy [J].
+  /// \throws std::overflow_error for a negative, non-finite or absurd (> 2⁶² J) energy.
+  double draw(double energy_j) { return draw(outflow(energy_j)); }
+  /// Books an inflow of energy_j >= 0 [J] (rounded down). \return the booked energy [J].
+  double refill(double energy_j) { return refill(inflow(energy_j)); }
+
+  /// In joules, rounded to within one unit in the last place (exactly rounded below 0.5 J).
   double spent_j() const { return to_joules(spent_); }
-  double refilled_j() const { return to_joules(refilled_); }
-  double change_j() const { return to_joules(change_); }  // refilled − spent
+  double refilled_j() const { return to_joules(refilled_); }  ///< [J]
+  double change_j() const { return to_joules(change_); }      ///< refilled − spent [J]
 
-  Quanta spent_quanta() const { return spent_; }
-  Quanta refilled_quanta() const { return refilled_; }
-  Quanta change_quanta() const { return change_; }
+  Quanta spent_quanta() const { return spent_; }        ///< exact, in quanta
+  Quanta refilled_quanta() const { return refilled_; }  ///< exact, in quanta
+  Quanta change_quanta() const { return change_; }      ///< exact: always refilled − spent
 
-  void reset() { spent_ = refilled_ = change_ = 0; }
+  void reset() { spent_ = refilled_ = change_ = 0; }  ///< every book empty
 
-  // Without the compiler's 128-bit conversions (library calls that would double the cost of a tank step).
+  /// Quanta to joules, rounded within one unit in the last place. Without the compiler's 128-bit
+  /// conversions (library calls that would double the cost of a tank step).
   static double to_joules(Quanta quanta) {
     const auto low = static_cast<std::int64_t>(quanta);
     if (low == quanta) return static_cast<double>(low) / kQuantaPerJoule;  // |quanta| < 2⁶³: one rounding

@@ -119,12 +119,20 @@ double EnergyTank::gate_factor() const {
 
 double EnergyTank::gate_factor(std::span<const double> w, std::span<const double> qdot) const {
   require_same_size(w.size(), qdot.size(), "joint velocity");
-  require_finite_torque(w);
   const double level_factor = gate_factor();
-  if (!config_.power_limit_w || level_factor == 0.0) return level_factor;
-  const double factor = power_limited_factor(level_factor, w, qdot, *config_.power_limit_w);
-  if (!std::isfinite(factor)) require_finite(qdot, "joint velocity");
-  return factor;
+  if (!config_.power_limit_w || level_factor == 0.0) {
+    require_finite_torque(w);
+    return level_factor;
+  }
+  // One pass for the power and the finiteness check: any NaN/Inf in w or q̇ makes wᵀq̇ non-finite
+  // (inf·0 is NaN), so the entries are looked at one by one only on that rare path, to name the culprit.
+  const double power_w = dot_in_order(w, qdot);
+  if (!std::isfinite(power_w)) {
+    require_finite(w, "torque");
+    require_finite(qdot, "joint velocity");
+    fail("energy tank: predicted power overflows (" + number(power_w) + " W)");
+  }
+  return power_limited_factor(level_factor, power_w, *config_.power_limit_w);
 }
 
 bool EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) const {

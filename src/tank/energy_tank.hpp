@@ -43,76 +43,92 @@
 
 namespace etank::tank {
 
+/// How negative actuator work (energy coming back through the port) is treated.
 enum class UpdateRule {
-  no_refill,  // eq:deltaenergy: negative power never refills the tank (the paper's choice)
-  exact,      // eq:defek: negative power refills the tank, up to max_energy_j if set
+  no_refill,  ///< eq:deltaenergy: negative power never refills the tank (the paper's choice)
+  exact,      ///< eq:defek: negative power refills the tank, up to max_energy_j if set
 };
 
+/// "no_refill" or "exact". Never throws, never allocates.
 std::string_view to_string(UpdateRule rule);
-// Parses "no_refill" or "exact"; throws std::invalid_argument naming the accepted values.
+/// Parses "no_refill" or "exact".
+/// \throws std::invalid_argument naming the text and the accepted values.
 UpdateRule parse_update_rule(std::string_view text);
 
+/// Everything that defines a tank. Energies in joules, powers in watts. The defaults are the paper's tank
+/// with e0 = 1 J; every variant beyond the paper is off by default.
 struct TankConfig {
-  double initial_energy_j = 1.0;         // e0 [J], finite, > threshold_j
-  double threshold_j = 0.0;              // ε [J], finite, >= 0
+  double initial_energy_j = 1.0;         ///< e0 [J], finite, > threshold_j
+  double threshold_j = 0.0;              ///< ε [J], finite, >= 0
   UpdateRule rule = UpdateRule::no_refill;
-  std::optional<double> max_energy_j;    // e_max [J]: saturation of refills; exact rule only, >= e0
-  double smooth_band_j = 0.0;            // b [J], finite, >= 0: the torque fades out over [ε, ε + b]
-  GateProfile smooth_profile = GateProfile::cosine;
-  std::optional<double> power_limit_w;   // P_max [W], finite, > 0: the gate then needs the joint velocity
-  std::optional<double> refill_stop_j;   // refills stop at or above this level [J]; exact rule only,
-                                         // > ε and <= e_max if both are set
+  std::optional<double> max_energy_j;    ///< e_max [J]: saturation of refills; exact rule only, >= e0
+  double smooth_band_j = 0.0;            ///< b [J], finite, >= 0: the torque fades out over [ε, ε + b]
+  GateProfile smooth_profile = GateProfile::cosine;  ///< the band's shape (unused when b = 0)
+  std::optional<double> power_limit_w;   ///< P_max [W], finite, > 0: the gate then needs the joint velocity
+  std::optional<double> refill_stop_j;   ///< refills stop at or above this level [J]; exact rule only,
+                                         ///< > ε and <= e_max if both are set
 };
 
-// Throws std::invalid_argument with a message naming the field and its value when the config is unusable:
-// negative or non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with
-// the no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
-// non-finite band, a power limit that is not a finite positive power, a refill stop with the no_refill rule,
-// at or below ε, or above e_max.
+/// Checks a config without building a tank.
+/// \throws std::invalid_argument with a message naming the field and its value when the config is unusable:
+/// negative or non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with
+/// the no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
+/// non-finite band, a power limit that is not a finite positive power, a refill stop with the no_refill rule,
+/// at or below ε, or above e_max.
 void validate(const TankConfig& config);
 
-// The refill rule above: of offered_j >= 0 [J] coming back through the ports with the tank at level_j at the
-// interval's start, what the tank accepts [J] (0 for no_refill).
+/// The refill rule above: of offered_j >= 0 [J] coming back through the ports with the tank at level_j [J]
+/// at the interval's start, what the tank accepts [J] (0 for no_refill). Pure; never throws or allocates.
 double accepted_refill_j(const TankConfig& config, double level_j, double offered_j);
 
+/// The tank of one port (one torque vector). Not thread-safe: one tank per controller. After construction
+/// no member function allocates, except when it throws (the message is a std::string).
 class EnergyTank {
  public:
-  explicit EnergyTank(const TankConfig& config);  // validates
+  /// \throws std::invalid_argument as validate().
+  explicit EnergyTank(const TankConfig& config);
 
-  // eq:tanksCheck, smoothed over the band if b > 0. Writes w̄ = σ(e)·w into w_bar (w itself while the level
-  // is above the band, zeros once level <= ε) and returns whether any torque passed (σ > 0). w and w_bar may
-  // alias. Throws std::invalid_argument on size mismatch or non-finite w, std::logic_error if a power limit
-  // is configured (it needs the velocity: use the overload below).
+  /// eq:tanksCheck, smoothed over the band if b > 0: writes w̄ = σ(e)·w into w_bar (w itself while the level
+  /// is above the band, +0.0 once level <= ε). w [N·m or N]; w and w_bar may alias.
+  /// \return whether any torque passed (σ > 0).
+  /// \throws std::invalid_argument on size mismatch or non-finite w (w_bar untouched);
+  /// std::logic_error if a power limit is configured (it needs the velocity: use the overload below).
   bool gate(std::span<const double> w, std::span<double> w_bar) const;
-  // The same with the power limit applied for the interval ahead: w̄ = α·w, α = gate_factor(w, qdot).
-  // qdot: joint velocities at the interval's start [rad/s or m/s]. Without a limit it equals gate(w, w_bar).
+  /// The same with the power limit applied for the interval ahead: w̄ = α·w, α = gate_factor(w, qdot).
+  /// qdot: joint velocities at the interval's start [rad/s or m/s], as many as w. Without a limit it equals
+  /// gate(w, w_bar). \throws std::invalid_argument on size mismatch or non-finite w, or, with a limit
+  /// active, non-finite q̇ (w_bar untouched).
   bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
 
-  // σ(e) of the current level (no power limit), and α (with it, if configured): what gate() multiplies by.
-  // For callers that scale something else than the torque itself (a controller's set-points, actuator
-  // controls). The two-argument form checks sizes and finiteness as gate() does.
+  /// σ(e) of the current level, in [0, 1] (no power limit). Never throws.
+  /// For callers that scale something else than the torque itself (a controller's set-points, actuator
+  /// controls).
   double gate_factor() const;
+  /// α in [0, 1]: σ(e), times the power limit's share if one is configured. Checks sizes and finiteness as
+  /// gate() does. \throws std::invalid_argument.
   double gate_factor(std::span<const double> w, std::span<const double> qdot) const;
 
-  // Accounts one interval in which the torque w [N·m] was held constant while the joints moved from
-  // q_before to q_after. Returns the energy that left the tank in this interval [J] (negative for an
-  // accepted refill under the exact rule). Throws on size mismatch or non-finite input.
+  /// Accounts one interval in which the torque w [N·m] was held constant while the joints moved from
+  /// q_before to q_after [rad or m] (all three the same size).
+  /// \return the energy that left the tank in this interval [J] (negative for an accepted refill under the
+  /// exact rule). \throws std::invalid_argument on size mismatch or non-finite input (the tank unchanged);
+  /// std::overflow_error past the books' capacity of 2⁶² J (energy_books.hpp; the tank is then unusable).
   double update(std::span<const double> w, std::span<const double> q_before,
                 std::span<const double> q_after);
 
-  // As update(), with the displacement Δq = q_after − q_before given directly (e.g. from
-  // mj_differentiatePos, which handles quaternion joints).
+  /// As update(), with the displacement Δq = q_after − q_before given directly (e.g. from
+  /// mj_differentiatePos, which handles quaternion joints).
   double update_with_displacement(std::span<const double> w, std::span<const double> displacement);
 
-  double level() const { return level_j_; }               // e_k [J]
-  double level_change_j() const { return books_.change_j(); }  // e_k − e0 [J], exact books (no e0 in it)
-  double spent() const { return books_.spent_j(); }       // ê_k [J]: sum of the energy that left the tank
-  double refilled() const { return books_.refilled_j(); } // sum of accepted refills [J] (0 for no_refill)
-  const EnergyBooks& books() const { return books_; }
-  bool depleted() const { return level_j_ <= config_.threshold_j; }
+  double level() const { return level_j_; }                    ///< e_k [J]
+  double level_change_j() const { return books_.change_j(); }  ///< e_k − e0 [J], exact books (no e0 in it)
+  double spent() const { return books_.spent_j(); }            ///< ê_k [J]: sum of the energy that left
+  double refilled() const { return books_.refilled_j(); }      ///< sum of accepted refills [J] (0: no_refill)
+  const EnergyBooks& books() const { return books_; }          ///< the exact books behind the three above
+  bool depleted() const { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε: the gate passes nothing
   const TankConfig& config() const { return config_; }
 
-  // Back to e0, nothing spent: call at every episode reset.
+  /// Back to e0, nothing spent: call at every episode reset. Never throws.
   void reset();
 
  private:

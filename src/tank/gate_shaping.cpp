@@ -1,7 +1,5 @@
 #include "tank/gate_shaping.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -18,11 +16,6 @@ GateProfile parse_gate_profile(std::string_view text) {
                               "' (expected linear or cosine)");
 }
 
-double band_profile(double depth, GateProfile profile) {
-  if (profile == GateProfile::linear) return depth;
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * depth));
-}
-
 double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
   if (level_j <= threshold_j) return 0.0;
   if (level_j >= threshold_j + band_j) return 1.0;
@@ -31,10 +24,8 @@ double level_gate_factor(double level_j, double threshold_j, double band_j, Gate
 
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
                             double max_power_w) {
-  double power_w = 0.0;  // wᵀq̇: the power the ungated torque would draw at the interval's start
-  for (std::size_t i = 0; i < w.size(); ++i) power_w += w[i] * qdot[i];
-  if (power_w * level_factor <= max_power_w) return level_factor;
-  return max_power_w / power_w;  // < level_factor, > 0
+  // wᵀq̇: the power the ungated torque would draw at the interval's start.
+  return power_limited_factor(level_factor, dot_in_order(w, qdot), max_power_w);
 }
 
 }  // namespace etank::tank

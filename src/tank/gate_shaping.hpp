@@ -21,32 +21,42 @@
 // otherwise exceeded by a term of second order in T (tests/tank/tank_variants_test.cpp checks it on a
 // destabilised mass–spring–damper).
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <span>
 #include <string_view>
 
 namespace etank::tank {
 
+/// The shape of the smooth band's fade-out (formulas above).
 enum class GateProfile { linear, cosine };
 
+/// "linear" or "cosine". Never throws, never allocates.
 std::string_view to_string(GateProfile profile);
-// Parses "linear" or "cosine"; throws std::invalid_argument naming the accepted values.
+/// Parses "linear" or "cosine". \throws std::invalid_argument naming the accepted values.
 GateProfile parse_gate_profile(std::string_view text);
 
-// The band's interior, (e − ε)/b ∈ (0, 1) → σ.
-double band_profile(double depth, GateProfile profile);
+/// The band's interior: depth = (e − ε)/b ∈ (0, 1) → σ ∈ (0, 1). Pure, never throws. Inline: it is on every torque-loop tick inside the band.
+inline double band_profile(double depth, GateProfile profile) {
+  if (profile == GateProfile::linear) return depth;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * depth));
+}
 
-// σ(e) above. band_j >= 0 (not checked here: validated with the tank's config).
+/// σ(e) above from the level, ε and b [J]. \pre band_j >= 0 (not checked here: validated with the tank's
+/// config). Pure, never throws.
 double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile);
 
-// The same, for a fixed ε, b and profile: 1/b computed once, so a tick costs a multiplication rather than a
-// division. Inline: it is on every torque-loop tick.
+/// σ(e) for a fixed ε, b and profile: 1/b computed once, so a tick costs a multiplication rather than a
+/// division. Inline: it is on every torque-loop tick. Never throws, never allocates.
 class LevelGate {
  public:
+  /// ε and b [J]. \pre band_j >= 0, both finite (validated with the tank's config).
   LevelGate(double threshold_j, double band_j, GateProfile profile)
       : threshold_j_(threshold_j),
         top_j_(threshold_j + band_j),
         inverse_band_per_j_(band_j > 0.0 ? 1.0 / band_j : 0.0),
         profile_(profile) {}
+  /// σ(level_j) ∈ [0, 1].
   double operator()(double level_j) const {
     if (level_j <= threshold_j_) return 0.0;
     if (level_j >= top_j_) return 1.0;  // b = 0: every level above ε
@@ -61,12 +71,31 @@ class LevelGate {
   GateProfile profile_;
 };
 
-// α above from σ, the commanded torque w and the velocity q̇ at the interval's start. max_power_w > 0.
+/// α above from σ ∈ [0, 1], the commanded torque w and the velocity q̇ at the interval's start (same size).
+/// \pre max_power_w > 0, sizes equal (not checked). Pure, never throws.
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
                             double max_power_w);
 
-// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
-// gate is then the hard gate bit for bit. w and w_bar may alias; sizes are the caller's to check.
+/// The same from the power the ungated torque would draw, power_w = wᵀq̇ [W], for callers that need that
+//// power anyway (its finiteness check, a port's predicted outflow): one dot product per tick instead of two.
+inline double power_limited_factor(double level_factor, double power_w, double max_power_w) {
+  if (power_w * level_factor <= max_power_w) return level_factor;
+  return max_power_w / power_w;  // < level_factor, > 0
+}
+
+/// wᵀq̇ (or wᵀΔq) summed in index order. The sum starts from the first product rather than from 0.0: one
+/// addition fewer on the tick's critical path, and the same value except that an all-(−0) sum stays −0.0,
+/// which every caller treats as 0 (wᵀΔq >= 0 books 0 J either way). \pre b.size() >= a.size() (not checked).
+inline double dot_in_order(std::span<const double> a, std::span<const double> b) {
+  if (a.empty()) return 0.0;
+  double sum = a[0] * b[0];
+  for (std::size_t i = 1; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+/// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
+/// gate is then the hard gate bit for bit. w and w_bar may alias. \pre w_bar.size() >= w.size() (not
+/// checked). Never throws.
 inline void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar) {
   if (factor == 1.0) {
     for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = w[i];

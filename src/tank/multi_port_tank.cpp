@@ -10,11 +10,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-double dot(std::span<const double> a, std::span<const double> b) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
-  return sum;
-}
+double dot(std::span<const double> a, std::span<const double> b) { return dot_in_order(a, b); }
 
 }  // namespace
 
@@ -80,13 +76,14 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) con
 }
 
 double MultiPortTank::port_factor(const Port& port, double level_factor, std::span<const double> w,
-                                  std::span<const double> qdot, double& predicted_power_w) const {
-  const auto w_p = w.subspan(port.first, port.config.dofs);
-  const auto qdot_p = qdot.subspan(port.first, port.config.dofs);
+                                  std::span<const double> qdot, double& power_w,
+                                  double& predicted_power_w) const {
+  // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it.
+  power_w = dot(w.subspan(port.first, port.config.dofs), qdot.subspan(port.first, port.config.dofs));
   const double factor = port.config.power_limit_w && level_factor > 0.0
-                            ? power_limited_factor(level_factor, w_p, qdot_p, *port.config.power_limit_w)
+                            ? power_limited_factor(level_factor, power_w, *port.config.power_limit_w)
                             : level_factor;
-  predicted_power_w = std::max(0.0, factor * dot(w_p, qdot_p));
+  predicted_power_w = std::max(0.0, factor * power_w);
   return factor;
 }
 
@@ -97,12 +94,16 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot
   const double level_factor = gate_factor();
   // Pass 1: the ports' own factors and the total outflow they predict; pass 2 scales. No storage per port.
   double total_power_w = 0.0;
+  // Σ w_pᵀq̇_p before any factor: NaN/Inf anywhere in w or q̇ makes it non-finite, while the predicted
+  // outflows alone would hide a NaN (max(0, NaN) is 0) and let it through to w̄.
+  double ungated_power_w = 0.0;
   for (const auto& port : ports_) {
-    double power_w = 0.0;
-    port.factor = port_factor(port, level_factor, w, qdot, power_w);
-    total_power_w += power_w;
+    double power_w = 0.0, predicted_w = 0.0;
+    port.factor = port_factor(port, level_factor, w, qdot, power_w, predicted_w);
+    ungated_power_w += power_w;
+    total_power_w += predicted_w;
   }
-  if (!std::isfinite(total_power_w)) {
+  if (!std::isfinite(ungated_power_w) || !std::isfinite(total_power_w)) {
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (!std::isfinite(w[i]) || !std::isfinite(qdot[i])) {
         fail("multi-port tank: torque or joint velocity [" + std::to_string(i) + "] is not finite");
@@ -135,9 +136,10 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
     }
     if (work_j >= 0.0) {
-      const double booked_j = port.books.draw(work_j);
-      books_.draw(work_j);  // same rounding: the ports' books add up to the tank's exactly
-      net_j += booked_j;
+      // One conversion booked twice: the ports' books add up to the tank's exactly.
+      const EnergyBooks::Booking booking = EnergyBooks::outflow(work_j);
+      port.books.draw(booking);
+      net_j += books_.draw(booking);
     } else {
       offered_j -= work_j;
     }
@@ -153,9 +155,9 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
     if (work_j >= 0.0) continue;
     const double inflow_j = std::min(-work_j, accepted_j);
     accepted_j -= inflow_j;
-    const double booked_j = port.books.refill(inflow_j);
-    books_.refill(inflow_j);
-    net_j -= booked_j;
+    const EnergyBooks::Booking booking = EnergyBooks::inflow(inflow_j);
+    port.books.refill(booking);
+    net_j -= books_.refill(booking);
   }
   level_j_ = config_.initial_energy_j + books_.change_j();
   return net_j;

@@ -31,44 +31,55 @@
 
 namespace etank::tank {
 
+/// One named port of a MultiPortTank: a contiguous slice of the torque vector.
 struct TankPort {
-  std::string name;                     // non-empty, unique within the tank
-  std::size_t dofs = 1;                 // >= 1: this port's entries in the torque vector
-  std::optional<double> power_limit_w;  // P_p [W], finite, > 0
+  std::string name;                     ///< non-empty, unique within the tank
+  std::size_t dofs = 1;                 ///< >= 1: this port's entries in the torque vector
+  std::optional<double> power_limit_w;  ///< P_p [W], finite, > 0
 };
 
+/// Several ports sharing one level (rules above). Not thread-safe. Allocates only in its constructor and in
+/// port_index() (and in the message of an exception); gate and update never do.
 class MultiPortTank {
  public:
-  // shared: e0, ε, rule, e_max, smooth band, refill stop and the total power limit. Throws
-  // std::invalid_argument naming the field or port for an unusable config (no port, an empty or repeated
-  // name, a port of 0 dofs, a bad limit, and everything validate(TankConfig) refuses).
+  /// shared: e0, ε, rule, e_max, smooth band, refill stop and the total power limit; ports in the order of
+  /// their slices in the torque vector. \throws std::invalid_argument naming the field or port for an
+  /// unusable config (no port, an empty or repeated name, a port of 0 dofs, a bad limit, and everything
+  /// validate(TankConfig) refuses).
   MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports);
 
-  std::size_t dofs() const { return dofs_; }
+  std::size_t dofs() const { return dofs_; }               ///< the torque vector's size: Σ ports' dofs
   std::size_t port_count() const { return ports_.size(); }
+  /// \pre index < port_count() (not checked), as for every per-port accessor below.
   const TankPort& port(std::size_t index) const { return ports_[index].config; }
-  std::size_t port_index(std::string_view name) const;  // throws std::invalid_argument listing the ports
-  double port_spent(std::size_t index) const { return ports_[index].books.spent_j(); }
-  double port_refilled(std::size_t index) const { return ports_[index].books.refilled_j(); }
+  /// The index of the port called `name`. \throws std::invalid_argument listing the ports.
+  std::size_t port_index(std::string_view name) const;
+  double port_spent(std::size_t index) const { return ports_[index].books.spent_j(); }        ///< [J]
+  double port_refilled(std::size_t index) const { return ports_[index].books.refilled_j(); }  ///< [J]
   const EnergyBooks& port_books(std::size_t index) const { return ports_[index].books; }
 
-  // As EnergyTank::gate: σ(e) for every port; throws std::logic_error if any power limit is configured.
+  /// As EnergyTank::gate: w̄ = σ(e)·w for every port. \throws std::invalid_argument on size mismatch or
+  /// non-finite w; std::logic_error if any power limit is configured (they need the velocity).
   bool gate(std::span<const double> w, std::span<double> w_bar) const;
-  // With the power limits for the interval ahead (qdot: velocities at its start). Returns whether any
-  // torque passed. Throws std::invalid_argument on size mismatch or non-finite input.
+  /// With the power limits for the interval ahead (qdot: velocities at its start [rad/s or m/s], dofs()
+  /// entries like w and w_bar). \return whether any torque passed. \throws std::invalid_argument on size
+  /// mismatch or non-finite w or q̇ (w_bar untouched).
   bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
-  double gate_factor() const;  // σ(e) of the shared level
+  double gate_factor() const;  ///< σ(e) of the shared level, in [0, 1]; never throws
 
-  // Accounts one interval (torque held, displacement Δq); returns the net energy that left the tank [J].
+  /// Accounts one interval (torque w [N·m] held, displacement Δq [rad], dofs() entries each).
+  /// \return the net energy that left the tank [J]. \throws std::invalid_argument on size mismatch or a
+  /// non-finite port work (std::overflow_error past the books' capacity).
   double update_with_displacement(std::span<const double> w, std::span<const double> displacement);
 
-  double level() const { return level_j_; }
-  double level_change_j() const { return books_.change_j(); }
-  double spent() const { return books_.spent_j(); }
-  double refilled() const { return books_.refilled_j(); }
+  double level() const { return level_j_; }                    ///< e_k [J], shared by the ports
+  double level_change_j() const { return books_.change_j(); }  ///< e_k − e0 [J], exact
+  double spent() const { return books_.spent_j(); }            ///< ê_k [J]: Σ over the ports, exactly
+  double refilled() const { return books_.refilled_j(); }      ///< accepted refills [J]
   const EnergyBooks& books() const { return books_; }
-  bool depleted() const { return level_j_ <= config_.threshold_j; }
+  bool depleted() const { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε
   const TankConfig& config() const { return config_; }
+  /// Back to e0 with every book empty. Never throws.
   void reset();
 
  private:
@@ -78,9 +89,9 @@ class MultiPortTank {
     EnergyBooks books;
     mutable double factor = 0.0;  // gate's scratch between its two passes (no storage per call)
   };
-  // α_p before the total limit, and its predicted outflow power max(0, α_p w_pᵀq̇_p) [W].
+  // α_p before the total limit; power_w = w_pᵀq̇_p and the predicted outflow max(0, α_p w_pᵀq̇_p) [W].
   double port_factor(const Port& port, double level_factor, std::span<const double> w,
-                     std::span<const double> qdot, double& predicted_power_w) const;
+                     std::span<const double> qdot, double& power_w, double& predicted_power_w) const;
   void require_dofs(std::size_t size, const char* what) const;
 
   TankConfig config_;

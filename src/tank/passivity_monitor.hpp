@@ -9,18 +9,21 @@
 
 namespace etank::tank {
 
+/// The residuals of one episode. Never allocates; only the constructor throws.
 class PassivityMonitor {
  public:
-  explicit PassivityMonitor(double tolerance_j);  // tolerance >= 0, finite; throws std::invalid_argument
+  /// \throws std::invalid_argument unless tolerance_j [J] is finite and >= 0.
+  explicit PassivityMonitor(double tolerance_j);
 
-  // Records one interval and returns its residual r_k [J].
+  /// Records one interval: storages 𝓔_k and 𝓔_{k+1} [J] and the port work W_k [J].
+  /// \return its residual r_k [J]. A NaN residual counts as a violation and sticks in the maximum.
   double record(double storage_before_j, double storage_after_j, double port_work_j);
 
-  double max_residual_j() const { return max_residual_j_; }  // -inf before the first record; NaN sticks
-  std::size_t violations() const { return violations_; }     // steps with r_k > tolerance
-  std::size_t steps() const { return steps_; }
-  double tolerance_j() const { return tolerance_j_; }
-  void reset();
+  double max_residual_j() const { return max_residual_j_; }  ///< [J]; -inf before the first record; NaN sticks
+  std::size_t violations() const { return violations_; }     ///< steps with r_k > tolerance
+  std::size_t steps() const { return steps_; }               ///< intervals recorded
+  double tolerance_j() const { return tolerance_j_; }        ///< [J]
+  void reset();                                              ///< a new episode; keeps the tolerance
 
  private:
   double tolerance_j_;

@@ -255,5 +255,34 @@ TEST(MultiPortTank, BadConfigsNameThePort) {
   EXPECT_THROW(tank.gate(w, w_bar), std::invalid_argument) << "3 torques for 2 dofs";
 }
 
+TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsRefusedEvenWhenNoLimitWouldLookAtIt) {
+  TankConfig shared;
+  shared.initial_energy_j = 10.0;
+  // The gripper has no limit of its own: its predicted outflow max(0, σ·wᵀq̇) would turn a NaN into 0.
+  MultiPortTank tank(shared, {{"arm", 1, 1.0}, {"gripper", 1, std::nullopt}});
+  const double qdot[2] = {1.0, 1.0};
+  double w_bar[2] = {7.0, 7.0};
+  const double nan_gripper[2] = {0.5, NAN};
+  EXPECT_THROW(tank.gate(nan_gripper, qdot, w_bar), std::invalid_argument);
+  const double w[2] = {0.5, 0.5}, inf_qdot[2] = {0.0, INFINITY};
+  EXPECT_THROW(tank.gate(w, inf_qdot, w_bar), std::invalid_argument);
+  EXPECT_EQ(w_bar[0], 7.0) << "nothing written on refusal";
+}
+
+TEST(PowerLimit, AnInfiniteVelocityIsRefusedNotTurnedIntoAZeroFactor) {
+  TankConfig config;
+  config.initial_energy_j = 10.0;
+  config.power_limit_w = 1.0;
+  EnergyTank tank(config);
+  const double w[2] = {1.0, 1.0}, qdot[2] = {INFINITY, 0.0};
+  double w_bar[2];
+  try {
+    tank.gate(w, qdot, w_bar);
+    FAIL() << "an infinite velocity passed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joint velocity[0]"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace etank::tank
