@@ -4,14 +4,20 @@
 //   BM_RenderFrame/env/width       one frame of the reset state with the full overlay
 //   BM_EncodeFrame/format/width    one frame streamed to ffmpeg (the file finished at the end of the run)
 //   BM_AgentStep/env               one agent step, for scale: --video adds render + encode per filmed step
+//   BM_Episode/env/filmed          one 500-step episode of the zero policy through run_rollout, without (0) or
+//                                  with (1) a 320x240 MP4 at the agent's rate, as `evaluate --video` films it:
+//                                  the cost of --video on an evaluation
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "experiments/rollout.hpp"
 #include "experiments/rollout_video.hpp"
+#include "policies/scripted_policies.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/video_encoder.hpp"
 #include "stack/registry.hpp"
@@ -83,5 +89,30 @@ void BM_AgentStep(benchmark::State& state) {
   state.SetLabel(config.name);
 }
 BENCHMARK(BM_AgentStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_Episode(benchmark::State& state) {
+  stack::EnvConfig config;
+  config.name = env_name(static_cast<int>(state.range(0)));
+  config.tank_mode = tank::TankMode::inference;
+  const bool filmed = state.range(1) == 1;
+  auto env = stack::make_env(config);
+  etank::policies::ZeroPolicy policy(env->spec().action_size);
+  const fs::path file = fs::temp_directory_path() / ("etank-episode-bench-" + std::to_string(::getpid()) + ".mp4");
+  for (auto _ : state) {
+    std::optional<experiments::RolloutVideo> video;
+    experiments::VideoOptions options;
+    options.file = file;
+    options.size = size_of(320);
+    options.overwrite = true;
+    if (filmed) video.emplace(*env, options, experiments::VideoLabels{"zero", "inference"});
+    experiments::RolloutOptions rollout;
+    rollout.step_sink = video ? &*video : nullptr;
+    benchmark::DoNotOptimize(experiments::run_rollout(*env, policy, rollout));
+    if (video) video->commit();
+  }
+  fs::remove(file);
+  state.SetLabel(std::string(config.name) + (filmed ? " filmed" : ""));
+}
+BENCHMARK(BM_Episode)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

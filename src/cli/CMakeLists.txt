@@ -8,6 +8,8 @@ set(ETANK_CLI_SOURCES
   reproduce_door_command.cpp
   task_energy_command.cpp
   evaluate_command.cpp
+  film_command.cpp
+  plot_command.cpp
   env_options.cpp)
 add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}"

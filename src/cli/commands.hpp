@@ -10,6 +10,8 @@ void add_reproduce_pendulum_command(CLI::App& reproduce);  // reproduce_pendulum
 void add_reproduce_door_command(CLI::App& reproduce);      // reproduce_door_command.cpp
 void add_task_energy_command(CLI::App& app);  // task_energy_command.cpp
 void add_evaluate_command(CLI::App& app);   // evaluate_command.cpp
+void add_film_command(CLI::App& app);       // film_command.cpp
+void add_plot_command(CLI::App& app);       // plot_command.cpp
 
 void add_train_command(CLI::App& app);      // train_command.cpp (built when etank_rl exists)
 

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   etank::cli::add_bench_command(app);
   etank::cli::add_task_energy_command(app);
   etank::cli::add_evaluate_command(app);
+  etank::cli::add_film_command(app);
+  etank::cli::add_plot_command(app);
 #ifdef ETANK_HAVE_RL
   etank::cli::add_train_command(app);
 #endif

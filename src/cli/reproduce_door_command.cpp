@@ -2,11 +2,13 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/validators.hpp"
 #include "experiments/door_study.hpp"
+#include "render/frame_overlay.hpp"
 
 namespace etank::cli {
 namespace {
@@ -21,7 +23,20 @@ struct ReproduceDoorOptions {
   double margin = 0.0;
   unsigned long long seed = 0;
   bool overwrite = false;
+  bool video = false;
+  std::string video_format = "mp4";
+  std::string video_size = "320x240";
+  std::optional<double> video_fps;
 };
+
+std::optional<experiments::DoorStudyVideo> video_options(const ReproduceDoorOptions& o) {
+  if (!o.video) return std::nullopt;
+  experiments::DoorStudyVideo video;
+  video.format = o.video_format;
+  video.panel_size = render::parse_frame_size(o.video_size, "--video-size");
+  video.fps = o.video_fps;
+  return video;
+}
 
 void run(const ReproduceDoorOptions& o) {
   experiments::DoorStudyOptions options;
@@ -34,6 +49,7 @@ void run(const ReproduceDoorOptions& o) {
   options.margin = o.margin;
   options.seed = o.seed;
   options.overwrite = o.overwrite;
+  options.video = video_options(o);
   const experiments::DoorStudyResult result = experiments::run_door_study(options);
   for (const auto& c : result.conditions) {
     fmt::print("{:<16} success {:>3}/{}  mean energy spent {:8.3f} J  depletions {:>3}\n", c.name, c.successes,
@@ -41,6 +57,7 @@ void run(const ReproduceDoorOptions& o) {
   }
   fmt::print("figure: {}\nsummary: {}\n", (options.out_dir / "fig5_energy.png").string(),
              (options.out_dir / "summary.md").string());
+  if (options.video) fmt::print("video: {}\n", (options.out_dir / ("door_field." + options.video->format)).string());
 }
 
 }  // namespace
@@ -64,6 +81,17 @@ void add_reproduce_door_command(CLI::App& reproduce) {
       ->capture_default_str()
       ->check(seed_value());
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory");
+  auto* video = cmd->add_flag("--video", o->video,
+                              "Also write DIR/door_field.mp4: phi_inf|inf,d beside phi_inf|e*,d on the first seed");
+  cmd->add_option("--video-format", o->video_format, "mp4 or gif")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mp4", "gif"}))
+      ->needs(video);
+  cmd->add_option("--video-size", o->video_size, "Size WIDTHxHEIGHT of each panel in pixels (at most 640x480)")
+      ->capture_default_str()
+      ->needs(video);
+  cmd->add_option("--video-fps", o->video_fps, "Frames per second of simulated time (default: the agent's 50)")
+      ->needs(video);
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,11 +4,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "experiments/pendulum_study.hpp"
+#include "experiments/study_video.hpp"
+#include "render/frame_overlay.hpp"
 #include "io/install_location.hpp"
 
 namespace etank::cli {
@@ -23,6 +26,9 @@ struct ReproduceOptions {
   std::vector<std::string> overrides;  // appended to the profile's own, recorded in study.json
   int jobs = 2;
   double margin = 0.0;
+  bool video = false;
+  std::string video_format = "mp4";
+  std::string video_size = "320x240";
 };
 
 std::filesystem::path default_config(const std::string& name) {
@@ -42,9 +48,21 @@ void run(const ReproduceOptions& o) {
   options.out_dir = o.out;
   options.jobs = o.jobs;
   options.margin = o.margin;
+  std::optional<experiments::StudyVideoOptions> video;
+  if (o.video) {
+    video.emplace();
+    video->format = o.video_format;
+    video->panel_size = render::parse_frame_size(o.video_size, "--video-size");
+    experiments::check_study_video(*video);  // before hours of training, not after
+  }
   experiments::run_pendulum_study(options);
   fmt::print("figures: {}\nsummary: {}\n", (options.out_dir / "figures").string(),
              (options.out_dir / "summary.md").string());
+  if (video) {
+    const auto clip = experiments::film_pendulum_study(options.out_dir, options.seeds.front(), *video);
+    fmt::print("video: {} (seed {}, {} frames)\n", experiments::study_video_path(options.out_dir, *video).string(),
+               options.seeds.front(), clip.frames);
+  }
 }
 
 }  // namespace
@@ -68,6 +86,15 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
   cmd->add_option("--margin", o->margin, "e0 = e*(φ∞)·(1 + margin) for φ_e0 (the paper: 0)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
+  auto* video = cmd->add_flag("--video", o->video,
+                              "Also write DIR/figures/swing_up.mp4: phi_inf beside phi_e0 of the first seed");
+  cmd->add_option("--video-format", o->video_format, "mp4 or gif")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mp4", "gif"}))
+      ->needs(video);
+  cmd->add_option("--video-size", o->video_size, "Size WIDTHxHEIGHT of each panel in pixels")
+      ->capture_default_str()
+      ->needs(video);
   cmd->callback([o] { run(*o); });
 }
 

@@ -7,12 +7,13 @@ add_library(etank_experiments
   pendulum_study.cpp
   pendulum_profiles.cpp
   pendulum_claims.cpp
-  plot.cpp)
+  plot.cpp
+  steps_plot.cpp)
 target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
 # Rollouts, policies by name and the Door study (Fig. 5) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)
-  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp rollout_video.cpp)
+  target_sources(etank_experiments PRIVATE door_study.cpp door_report.cpp rollout_video.cpp paired_video.cpp study_video.cpp)
   target_link_libraries(etank_experiments PUBLIC etank_stack etank_policies etank_render)
 endif()
 # Trained SAC runs and TorchScript modules as policies.

@@ -12,10 +12,13 @@
 
 #include "envs/door.hpp"
 #include "experiments/door_report.hpp"
+#include "experiments/paired_video.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "io/error.hpp"
 #include "io/output_dir.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/video_encoder.hpp"
 #include "tank/task_energy.hpp"
 #include "stack/registry.hpp"
 
@@ -46,17 +49,49 @@ void validate(const DoorStudyOptions& options) {
   }
 }
 
-// The Door with the tank gate on or off, optionally the force field, and the 500-step time limit.
 // The Door with the tank gating (inference) or only measuring (off), and the periodic field δ or not.
-std::unique_ptr<core::Env> make_door_stack(bool gate, double initial_energy_j, bool field,
-                                           const DoorStudyOptions& options) {
+stack::EnvConfig door_env_config(bool gate, double initial_energy_j, bool field, const DoorStudyOptions& options) {
   stack::EnvConfig config;
   config.name = "door";
   config.tank.initial_energy_j = initial_energy_j;
   config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
   config.passivity_tolerance_j = options.passivity_tolerance_j;
   if (field) config.periodic_force = options.force;
-  return stack::make_env(config);
+  return config;
+}
+
+std::unique_ptr<core::Env> make_door_stack(bool gate, double initial_energy_j, bool field,
+                                           const DoorStudyOptions& options) {
+  return stack::make_env(door_env_config(gate, initial_energy_j, field, options));
+}
+
+std::filesystem::path video_name(const DoorStudyVideo& video) { return "door_field." + video.format; }
+
+// Refuses a bad video request before minutes of rollouts: the extension, ffmpeg, OpenGL and the frame size
+// against the Door's offscreen buffer.
+void check_video(const DoorStudyVideo& video, core::Env& door) {
+  render::video_format_of(video_name(video));
+  render::find_ffmpeg();
+  const auto& mujoco = dynamic_cast<const sim::MujocoEnv&>(door.unwrapped());
+  render::SceneOptions scene;
+  scene.size = video.panel_size;
+  render::SceneRenderer probe(mujoco.model(), scene);
+}
+
+// Step 4: φ∞|∞,δ beside φ∞|e*,δ, episode 0 of the evaluation seeds, into the staging directory.
+void film_field_conditions(const DoorStudyOptions& options, double initial_energy_j,
+                           const std::filesystem::path& dir) {
+  const VideoPanel left{door_env_config(false, std::max(1.0, initial_energy_j), true, options), options.policy,
+                        {options.policy, "off, field: phi_inf|inf,d"}};
+  const VideoPanel right{door_env_config(true, initial_energy_j, true, options), options.policy,
+                         {options.policy, "e0 = e*, field: phi_inf|e*,d"}};
+  PairedVideoOptions video;
+  video.file = dir / video_name(*options.video);
+  video.panel_size = options.video->panel_size;
+  video.fps = options.video->fps;
+  video.seed = options.seed;
+  const PairedVideoResult clip = film_side_by_side(left, right, video);
+  fmt::print("video: {} frames at {:.4g} frames/s\n", clip.frames, clip.fps);
 }
 
 // Keeps ê_k of every step (the figure), the largest hinge angle (success) and the residual violations.
@@ -147,6 +182,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
     // Fail fast on an unknown policy or force body, before minutes of rollouts.
     const std::unique_ptr<core::Env> probe = make_door_stack(true, 1.0, true, options);
     make_policy(options.policy, probe->spec(), options.seed);
+    if (options.video) check_video(*options.video, *probe);
   }
 
   // 1. e* from nominal episodes without the gate, on seeds the evaluation does not use.
@@ -179,6 +215,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
     report.energy_curves[c] = &runs[c].energy_curves;
   }
   write_door_report(out.staging(), report);
+  if (options.video) film_field_conditions(options, result.initial_energy_j, out.staging());
   out.commit();
   return result;
 }

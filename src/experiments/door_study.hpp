@@ -8,7 +8,10 @@
 //        phi_inf_field    φ∞|∞,δ   force field, no tank gate
 //        phi_estar_field  φ∞|e*,δ  force field, tank at e0
 //   3. DIR/fig5_energy.png (mean ê_k vs step with min–max bands), DIR/energy_curves.csv (the data behind it),
-//      DIR/<condition>/episodes.csv, DIR/summary.json and DIR/summary.md.
+//      DIR/<condition>/episodes.csv, DIR/summary.json and DIR/summary.md;
+//   4. with a video, DIR/door_field.mp4 (or .gif): φ∞|∞,δ beside φ∞|e*,δ on the first evaluation seed
+//      (experiments/paired_video.hpp), rendered after the conditions and from rollouts of their own, so the
+//      files above are the same with and without it.
 //
 // The force field δ: a periodic vertical force on the hand, F(t) = A sin(2π f t) ẑ, held over each agent step
 // (so its work is accounted exactly per substep). A constant force only shifts the arm's equilibrium, after
@@ -19,13 +22,21 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "render/frame_overlay.hpp"
 #include "sim/mujoco_env.hpp"
 #include "wrappers/periodic_force_field.hpp"
 #include "wrappers/wrapper.hpp"
 
 namespace etank::experiments {
+
+struct DoorStudyVideo {
+  std::string format = "mp4";              // mp4 or gif: DIR/door_field.<format>
+  render::FrameSize panel_size{320, 240};  // each of the two panels
+  std::optional<double> fps;               // frames per second of simulated time; the agent's 50 when unset
+};
 
 struct DoorStudyOptions {
   std::filesystem::path out_dir;
@@ -36,6 +47,7 @@ struct DoorStudyOptions {
   std::uint64_t seed = 0;                   // evaluation seeds from here; e* from seed + kEstimateSeedOffset
   double passivity_tolerance_j = 0.01;      // residuals above count as violations in the summary
   bool overwrite = false;
+  std::optional<DoorStudyVideo> video;
 };
 
 inline constexpr std::uint64_t kEstimateSeedOffset = 1'000'000;

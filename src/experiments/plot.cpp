@@ -65,14 +65,14 @@ void write_series_data(const BandSeries& series, const fs::path& path) {
   if (!out) throw UserError("cannot write plot data " + path.string());
 }
 
-std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, const fs::path& png) {
-  std::string s = "set terminal pngcairo size 960,600 enhanced font 'DejaVu Sans,11'\n";
-  s += "set output " + quoted(png.string()) + "\n";
-  s += "set title " + quoted(spec.title) + "\nset xlabel " + quoted(spec.x_label) + "\nset ylabel " +
-       quoted(spec.y_label) + "\nset grid\n";
+// One panel: its labels, axes and curves. Everything a panel sets is set again by the next one, so panels of
+// a multiplot do not inherit each other's settings.
+std::string panel_script(const PlotSpec& spec, const std::vector<fs::path>& data) {
+  std::string s = "set title " + quoted(spec.title) + "\nset xlabel " + quoted(spec.x_label) + "\nset ylabel " +
+                  quoted(spec.y_label) + "\nset grid\n";
   // The legend sits below the plot, where it cannot cover a curve.
   s += "set key outside below center horizontal Left reverse samplen 2\n";
-  if (spec.log_y) s += "set logscale y\n";
+  s += spec.log_y ? "set logscale y\n" : "unset logscale y\n";
   if (spec.integer_x) {
     double x_min = 0.0, x_max = 0.0;
     bool first = true;
@@ -85,6 +85,8 @@ std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, 
     }
     const double step = std::max(1.0, std::ceil((x_max - x_min) / 10.0));
     s += fmt::format("set xtics {}\nset format x '%.0f'\n", step);
+  } else {
+    s += "set xtics autofreq\nset format x '% h'\n";
   }
   s += "plot ";
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
@@ -103,6 +105,18 @@ std::string script_for(const PlotSpec& spec, const std::vector<fs::path>& data, 
   return s + "\n";
 }
 
+// The whole figure: one panel, or several stacked in one column (gnuplot's multiplot).
+std::string script_for(const std::vector<PlotSpec>& panels, const std::vector<std::vector<fs::path>>& data,
+                       const fs::path& png) {
+  const int height = panels.size() == 1 ? 600 : 380 * static_cast<int>(panels.size());
+  std::string s = fmt::format("set terminal pngcairo size 960,{} enhanced font 'DejaVu Sans,11'\n", height);
+  s += "set output " + quoted(png.string()) + "\n";
+  if (panels.size() > 1) s += fmt::format("set multiplot layout {},1\n", panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p) s += panel_script(panels[p], data[p]);
+  if (panels.size() > 1) s += "unset multiplot\n";
+  return s;
+}
+
 std::string read_all(const fs::path& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -110,21 +124,28 @@ std::string read_all(const fs::path& path) {
 
 }  // namespace
 
-void render_band_plot(const PlotSpec& spec, const fs::path& png_path) {
-  if (spec.series.empty()) throw std::invalid_argument("render_band_plot: no series for " + png_path.string());
+void render_band_plot(const PlotSpec& spec, const fs::path& png_path) { render_stacked_plots({spec}, png_path); }
+
+void render_stacked_plots(const std::vector<PlotSpec>& panels, const fs::path& png_path) {
+  if (panels.empty()) throw std::invalid_argument("render_stacked_plots: no panel for " + png_path.string());
+  for (const PlotSpec& spec : panels) {
+    if (spec.series.empty()) throw std::invalid_argument("render_band_plot: no series for " + png_path.string());
+  }
   const fs::path parent = png_path.has_parent_path() ? png_path.parent_path() : fs::path(".");
   const fs::path work = parent / fmt::format(".plot-{}-{}", png_path.stem().string(), ::getpid());
   std::error_code error;
   fs::create_directories(work, error);
   if (error) throw UserError("cannot create plot directory " + work.string() + ": " + error.message());
-  std::vector<fs::path> data;
-  for (std::size_t i = 0; i < spec.series.size(); ++i) {
-    data.push_back(work / fmt::format("series{}.dat", i));
-    write_series_data(spec.series[i], data.back());
+  std::vector<std::vector<fs::path>> data(panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    for (std::size_t i = 0; i < panels[p].series.size(); ++i) {
+      data[p].push_back(work / fmt::format("panel{}_series{}.dat", p, i));
+      write_series_data(panels[p].series[i], data[p].back());
+    }
   }
   const fs::path temp_png = work / "figure.png";
   const fs::path script = work / "figure.gp";
-  std::ofstream(script) << script_for(spec, data, temp_png);
+  std::ofstream(script) << script_for(panels, data, temp_png);
   const fs::path log = work / "gnuplot.log";
   const std::string command = fmt::format("gnuplot {} > {} 2>&1", quoted(script.string()), quoted(log.string()));
   const int status = std::system(command.c_str());

@@ -42,4 +42,8 @@ BandSeries summarize_runs(std::string label, const std::vector<double>& x,
 // is missing or fails; the message carries gnuplot's own complaint.
 void render_band_plot(const PlotSpec& spec, const std::filesystem::path& png_path);
 
+// Several plots stacked in one column of one PNG (a shared time axis: e.g. torque above tank level), each
+// with its own title, labels and legend. Same atomicity and errors as render_band_plot.
+void render_stacked_plots(const std::vector<PlotSpec>& panels, const std::filesystem::path& png_path);
+
 }  // namespace etank::experiments

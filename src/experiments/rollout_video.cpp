@@ -71,28 +71,33 @@ render::FrameOverlay rollout_overlay(const sim::MujocoEnv& env, const VideoLabel
   return overlay;
 }
 
-RolloutVideo::RolloutVideo(core::Env& env, const VideoOptions& options, VideoLabels labels)
+RolloutFrames::RolloutFrames(core::Env& env, const VideoOptions& options, VideoLabels labels,
+                             FrameCallback on_frame)
     : env_(mujoco_env_of(env)),
-      options_(options),
+      episodes_(options.episodes),
       labels_(std::move(labels)),
       fps_(frame_rate(options, env.spec())),
       renderer_(env_.model(), scene_options(options)),
-      encoder_(options.file, render::VideoSettings{options.size, fps_, options.overwrite}) {}
+      on_frame_(std::move(on_frame)) {}
 
-void RolloutVideo::on_reset(int episode, const core::ResetResult& reset) {
+void RolloutFrames::on_reset(int episode, const core::ResetResult& reset) {
   episode_frames_ = 0;
-  if (episode < options_.episodes) film(episode, 0, 0.0, reset.info);
+  if (episode < episodes_) film(episode, 0, 0.0, reset.info);
 }
 
-void RolloutVideo::on_step(const StepRecord& record) {
-  if (record.episode >= options_.episodes) return;
+void RolloutFrames::on_step(const StepRecord& record) {
+  if (record.episode >= episodes_) return;
   // Frame i shows the first state at or after t = i / fps (the tolerance absorbs rounding of i·dt).
   while (episode_frames_ <= record.t_s * fps_ + 1e-6) film(record.episode, record.step + 1, record.t_s, *record.info);
 }
 
-void RolloutVideo::film(int episode, int step, double t_s, const core::StepInfo& info) {
-  encoder_.write_frame(renderer_.render(env_.data(), rollout_overlay(env_, labels_, episode, step, t_s, info)));
+void RolloutFrames::film(int episode, int step, double t_s, const core::StepInfo& info) {
+  on_frame_(renderer_.render(env_.data(), rollout_overlay(env_, labels_, episode, step, t_s, info)));
   ++episode_frames_;
 }
+
+RolloutVideo::RolloutVideo(core::Env& env, const VideoOptions& options, VideoLabels labels)
+    : frames_(env, options, std::move(labels), [this](std::span<const std::uint8_t> rgb) { encoder_.write_frame(rgb); }),
+      encoder_(options.file, render::VideoSettings{options.size, frames_.fps(), options.overwrite}) {}
 
 }  // namespace etank::experiments

@@ -11,4 +11,8 @@ if(TARGET etank_sim)
     SOURCES task_energy_cli_test.cpp
     LIBS etank_io nlohmann_json::nlohmann_json)
   add_dependencies(task_energy_cli_test etank)
+  etank_add_test(plot_cli_test
+    SOURCES plot_cli_test.cpp
+    LIBS etank_io)
+  add_dependencies(plot_cli_test etank)
 endif()

@@ -6,3 +6,7 @@ etank_add_test(video_cli_test
   SOURCES video_cli_test.cpp
   LIBS etank_io etank_render)
 add_dependencies(video_cli_test etank)
+etank_add_test(paired_video_cli_test
+  SOURCES paired_video_cli_test.cpp
+  LIBS etank_io etank_render)
+add_dependencies(paired_video_cli_test etank)
