@@ -82,9 +82,9 @@ void check_video(const DoorStudyVideo& video, core::Env& door) {
 void film_field_conditions(const DoorStudyOptions& options, double initial_energy_j,
                            const std::filesystem::path& dir) {
   const VideoPanel left{door_env_config(false, std::max(1.0, initial_energy_j), true, options), options.policy,
-                        {options.policy, "off, field: phi_inf|inf,d"}};
+                        {"phi_inf|inf,d", "off"}};  // short: the title shares the frame's top line
   const VideoPanel right{door_env_config(true, initial_energy_j, true, options), options.policy,
-                         {options.policy, "e0 = e*, field: phi_inf|e*,d"}};
+                         {"phi_inf|e*,d", "e0 = e*"}};
   PairedVideoOptions video;
   video.file = dir / video_name(*options.video);
   video.panel_size = options.video->panel_size;
