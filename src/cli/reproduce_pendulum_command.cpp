@@ -4,12 +4,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/launcher_options.hpp"
 #include "experiments/pendulum_study.hpp"
+#include "experiments/study_video.hpp"
+#include "render/frame_overlay.hpp"
 #include "io/install_location.hpp"
 
 namespace etank::cli {
@@ -24,6 +27,9 @@ struct ReproduceOptions {
   std::vector<std::string> overrides;  // appended to the profile's own, recorded in study.json
   double margin = 0.0;
   LauncherFlags launch;
+  bool video = false;
+  std::string video_format = "mp4";
+  std::string video_size = "320x240";
 };
 
 std::filesystem::path default_config(const std::string& name) {
@@ -56,10 +62,25 @@ void run(const ReproduceOptions& o) {
   options.out_dir = o.out;
   options.margin = o.margin;
   options.command = resume_command(o, options);
+  std::optional<experiments::StudyVideoOptions> video;
+  if (o.video) {
+    video.emplace();
+    video->format = o.video_format;
+    video->panel_size = render::parse_frame_size(o.video_size, "--video-size");
+    experiments::check_study_video(*video);  // before hours of training, not after
+  }
   auto launcher = make_launcher(o.launch);
-  if (experiments::run_pendulum_study(options, *launcher) == experiments::LaunchOutcome::submitted) return;
+  if (experiments::run_pendulum_study(options, *launcher) == experiments::LaunchOutcome::submitted) {
+    if (video) fmt::print("video: not made yet; the study was submitted (--wait makes it when the study ends)\n");
+    return;
+  }
   fmt::print("figures: {}\nsummary: {}\n", (options.out_dir / "figures").string(),
              (options.out_dir / "summary.md").string());
+  if (video) {
+    const auto clip = experiments::film_pendulum_study(options.out_dir, options.seeds.front(), *video);
+    fmt::print("video: {} (seed {}, {} frames)\n", experiments::study_video_path(options.out_dir, *video).string(),
+               options.seeds.front(), clip.frames);
+  }
 }
 
 }  // namespace
@@ -81,6 +102,15 @@ void add_reproduce_pendulum_command(CLI::App& reproduce) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
   add_launcher_options(cmd, o->launch);
+  auto* video = cmd->add_flag("--video", o->video,
+                              "Also write DIR/figures/swing_up.mp4: phi_inf beside phi_e0 of the first seed");
+  cmd->add_option("--video-format", o->video_format, "mp4 or gif")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mp4", "gif"}))
+      ->needs(video);
+  cmd->add_option("--video-size", o->video_size, "Size WIDTHxHEIGHT of each panel in pixels")
+      ->capture_default_str()
+      ->needs(video);
   cmd->callback([o] { run(*o); });
 }
 

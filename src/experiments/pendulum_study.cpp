@@ -110,7 +110,7 @@ StudyTask inference_task(const PendulumStudyOptions& o, const std::string& comma
 StudyStage task_energy_stage(const PendulumStudyOptions& o) {
   StudyStage stage{std::string("task energy ") + kAgentUnconstrained, {}, {std::string("train ") + kAgentUnconstrained}};
   for (auto seed : o.seeds) {
-    stage.tasks.push_back(inference_task(o, "task-energy", "task_energy", kAgentUnconstrained, seed, 1000,
+    stage.tasks.push_back(inference_task(o, "task-energy", "task_energy", kAgentUnconstrained, seed, kTaskEnergySeedOffset,
                                          {"--margin", fmt::format("{}", o.margin)}));
   }
   return stage;
@@ -121,7 +121,7 @@ StudyStage evaluate_stage(const PendulumStudyOptions& o, std::vector<std::string
   for (const auto& agent : o.agents) {
     for (auto seed : o.seeds) {
       // Tank off: the inference curves show the energy each policy really spends (ê_k), unclipped.
-      stage.tasks.push_back(inference_task(o, "evaluate", "eval", agent, seed, 2000, {"--tank", "off", "--log-steps"}));
+      stage.tasks.push_back(inference_task(o, "evaluate", "eval", agent, seed, kEvaluationSeedOffset, {"--tank", "off", "--log-steps"}));
     }
   }
   return stage;

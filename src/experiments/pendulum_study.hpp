@@ -20,6 +20,11 @@ inline constexpr const char* kAgentUnconstrained = "phi_inf";
 inline constexpr const char* kAgentExtendedTermination = "phi_e0";
 inline constexpr const char* kAgentExtendedState = "phi_e0_state";
 
+// Inference seeds are these offsets + the training seed, so that e* and the curves never reuse training's
+// episodes and a clip can replay an evaluation's first episode.
+inline constexpr std::uint64_t kTaskEnergySeedOffset = 1000;
+inline constexpr std::uint64_t kEvaluationSeedOffset = 2000;
+
 struct PendulumStudyOptions {
   StudyProfile profile;
   std::vector<std::uint64_t> seeds;

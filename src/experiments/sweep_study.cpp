@@ -58,7 +58,7 @@ StudyTask inference_task(const SweepOptions& o, const std::string& command, cons
   std::vector<std::string> args{command, "--env", "pendulum", "--policy",
                                 sweep_run_dir(o, "train", agent, point, scale, seed).string(), "--episodes",
                                 std::to_string(o.profile.inference_episodes), "--seed",
-                                std::to_string((stage == "eval" ? 2000 : 1000) + seed), "--out", dir.string()};
+                                std::to_string((stage == "eval" ? kEvaluationSeedOffset : kTaskEnergySeedOffset) + seed), "--out", dir.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const std::string where = point.name + (scale.empty() ? "" : " " + scale);
   return {fmt::format("{} {} {} seed {}", command, agent, where, seed), dir, args, {}};
