@@ -1,5 +1,6 @@
-#include "experiments/pendulum_study.hpp"
 #include "experiments/study_video.hpp"
+
+#include "experiments/pendulum_study.hpp"
 
 #include <fmt/format.h>
 
