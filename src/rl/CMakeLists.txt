@@ -8,6 +8,14 @@ add_library(etank_rl
   distributions.cpp
   sac.cpp
   sac_reference.cpp
+  learner_state.cpp
+  blas_gemm.cpp
+  flat_parameters.cpp
+  fused_mlp.cpp
+  fused_actor.cpp
+  fused_critic.cpp
+  fused_sac.cpp
+  fused_sac_state.cpp
   agent.cpp
   checkpoint.cpp
   torchscript.cpp

@@ -5,6 +5,7 @@
 #include <cassert>
 
 #include "io/error.hpp"
+#include "rl/fused_sac.hpp"
 
 namespace etank::rl {
 
@@ -32,9 +33,9 @@ SacSettings sac_settings(const config::TrainConfig& config, std::size_t observat
 std::unique_ptr<Learner> make_learner(config::LearnerKind kind, const SacSettings& settings, std::uint64_t seed) {
   switch (kind) {
     case config::LearnerKind::autograd: return std::make_unique<SacLearner>(settings, seed);
-    case config::LearnerKind::fused: break;
+    case config::LearnerKind::fused: return std::make_unique<FusedSacLearner>(settings, seed);
   }
-  throw UserError(fmt::format("sac.learner = {} is not available in this build (known: autograd)",
+  throw UserError(fmt::format("sac.learner = {} is not available in this build (known: autograd, fused)",
                               config::to_string(kind)));
 }
 

@@ -22,3 +22,7 @@ if(TARGET etank_sim)
     SOURCES learning_test.cpp
     LIBS etank_rl etank_stack)
 endif()
+etank_add_test(rl_fused_test
+  SOURCES fused_learner_test.cpp
+  LIBS etank_rl)
+etank_use_torch_pch(rl_fused_test)
