@@ -1,9 +1,13 @@
 // SAC speed on the Pendulum sizes (3 observations, 1 action), batch 256, [256, 256] networks:
-//   SacUpdate        — etank's learner (autograd; batched twin critic, frozen critic in the actor loss)
+//   SacUpdate        — the autograd learner (batched twin critic, frozen critic in the actor loss)
+//   FusedUpdate      — the fused learner (sac.learner: fused): the same update, hand-written passes on flat buffers
+//   FusedGemmFloor   — the fused update's matrix products alone, replayed exactly (same shapes, transposes,
+//                      buffers, threads): the floor an update of this maths cannot go below on this BLAS
 //   ReferenceUpdate  — the same maths as a plain libtorch loop (nn::Linear, autograd, optim::Adam)
-//   ActorLatency     — one stochastic gSDE action for one observation (the collection hot path)
+//   ActorLatency     — one stochastic gSDE action for one observation (the collection hot path; 0 autograd, 1 fused)
 //   CollectionStep   — Pendulum step + action + replay insert, no update
 //   TrainingStep     — CollectionStep plus one gradient step: env steps/s when training 1 update per step
+//                      (second argument: 0 autograd, 1 fused learner)
 // The argument is the number of OpenBLAS threads (torch's intra-op pool stays at 1, see rl/threads.hpp).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
@@ -12,6 +16,7 @@
 
 #include "config/train_config.hpp"
 #include "rl/agent.hpp"
+#include "rl/fused_sac.hpp"
 #include "rl/replay_buffer.hpp"
 #include "rl/sac_reference.hpp"
 #include "runtime/blas.hpp"
@@ -48,6 +53,25 @@ void SacUpdate(benchmark::State& state) {
 }
 BENCHMARK(SacUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+void FusedUpdate(benchmark::State& state) {
+  runtime::set_blas_threads(static_cast<int>(state.range(0)));
+  rl::FusedSacLearner learner(pendulum_settings(), 0);
+  fill_batch(learner.batch_tensors());
+  for (auto _ : state) benchmark::DoNotOptimize(learner.update(1e-4, 1e-4));
+}
+BENCHMARK(FusedUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void FusedGemmFloor(benchmark::State& state) {
+  runtime::set_blas_threads(static_cast<int>(state.range(0)));
+  rl::FusedSacLearner learner(pendulum_settings(), 0);
+  fill_batch(learner.batch_tensors());
+  const std::vector<rl::GemmCall> products = learner.record_update_products(1e-4, 1e-4);
+  for (auto _ : state) rl::replay(learner.gemm(), products);
+  state.counters["gemms"] = static_cast<double>(products.size());
+  state.counters["GFLOP"] = rl::flops_of(products) * 1e-9;
+}
+BENCHMARK(FusedGemmFloor)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 void ReferenceUpdate(benchmark::State& state) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
   rl::SacLearner learner(pendulum_settings(), 0);
@@ -63,7 +87,9 @@ void ReferenceUpdate(benchmark::State& state) {
 BENCHMARK(ReferenceUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void ActorLatency(benchmark::State& state) {
-  rl::SacAgent agent(pendulum_config(), 3, 1, 0);
+  config::TrainConfig config = pendulum_config();
+  config.sac.learner = state.range(0) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused;
+  rl::SacAgent agent(config, 3, 1, 0);
   std::mt19937_64 rng(1);
   agent.reset_exploration(rng);
   std::vector<double> observation{0.1, -0.9, 0.2}, action(1);
@@ -72,12 +98,13 @@ void ActorLatency(benchmark::State& state) {
     benchmark::DoNotOptimize(action.data());
   }
 }
-BENCHMARK(ActorLatency)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ActorLatency)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 #ifdef ETANK_BENCH_WITH_SIM
 void run_steps(benchmark::State& state, bool with_update) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
-  const config::TrainConfig config = pendulum_config();
+  config::TrainConfig config = pendulum_config();
+  config.sac.learner = state.range(1) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused;
   auto env = stack::make_env(stack::EnvConfig{});
   rl::SacAgent agent(config, 3, 1, 0);
   rl::ReplayBuffer buffer(100000, 3, 1);
@@ -109,8 +136,8 @@ void run_steps(benchmark::State& state, bool with_update) {
 }
 void CollectionStep(benchmark::State& state) { run_steps(state, false); }
 void TrainingStep(benchmark::State& state) { run_steps(state, true); }
-BENCHMARK(CollectionStep)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(TrainingStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(CollectionStep)->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(TrainingStep)->Args({1, 0})->Args({1, 1})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 #endif
 
 }  // namespace

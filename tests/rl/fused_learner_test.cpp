@@ -130,8 +130,8 @@ TEST_P(FusedLearnerTest, OneStepMatchesAutogradToRounding) {
 
 TEST_P(FusedLearnerTest, TracksAutogradFor200StepsAsCloselyAsRoundingAllows) {
   // Measured (Haswell and AVX-512 kernels): over 200 steps the fused learner stays within 0.9–6.1e-7 of the
-  // reference, the ulp-moved reference within 0.6–6.8e-7: the same size. Allowed: 10× the ulp-moved distance + 1e-6 (8 ulps
-  // of 1; parameters and log α are below 1 here).
+  // reference, the ulp-moved reference within 0.6–6.8e-7: the same size. Allowed: 10× the ulp-moved
+  // distance + 1e-6 (8 ulps of 1; parameters and log α are below 1 here).
   // The losses and the entropy are reported statistics (no step depends on them): sums over the batch of
   // networks whose thousands of parameters each differ by ~1e-7, so they differ by ~√P · 1e-7 ≈ 1e-6 of their
   // size (measured: up to 1.9e-6 · (1 + |L|)); allowed 2e-5 · (1 + |L|). A wrong loss is off by more than 1e-3.
