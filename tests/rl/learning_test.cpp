@@ -132,6 +132,14 @@ TEST(LearningTest, SwingsUpAndHoldsWithTheTankOff) {
       << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
 }
 
+TEST(LearningTest, SwingsUpAndHoldsWithTheFusedLearner) {
+  // The same run with `sac.learner: fused`: the same maths rounded otherwise, so it must clear the same bar
+  // on as many seeds (its trajectories differ from the autograd learner's as a different kernel's would).
+  const auto outcomes = train_every_seed("fused", {"sac.learner=fused"});
+  EXPECT_GE(seeds_clearing_the_bar(outcomes), kRequiredSeeds)
+      << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
+}
+
 TEST(LearningTest, SwingsUpAndHoldsWithExtendedTermination) {
   // e0 = 100 J: generous against the ≈ 10–20 J a swing-up-and-hold spends, yet random early episodes can
   // deplete (and then terminate); the evaluation runs in the same Extended Termination environment.
