@@ -60,8 +60,9 @@ const std::vector<std::string> kSettingFlags = {"--config",
                                                 "--no-buffer-checkpoint",
                                                 "--overwrite"};
 
-// A resumed run continues exactly as recorded. The one change accepted is more training episodes, given as
-// --set schedule.training_episodes=N; everything else would change the run behind its record.
+// A resumed run continues exactly as recorded. The changes accepted are more training episodes, given as
+// --set schedule.training_episodes=N, and the learner implementation, --set sac.learner=autograd|fused (the same
+// maths; either reads the other's checkpoints); everything else would change the run behind its record.
 config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* command) {
   for (const std::string& flag : kSettingFlags) {
     if (given(command, flag))
@@ -72,10 +73,10 @@ config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* comma
                       o.resume, flag));
   }
   for (const std::string& assignment : o.overrides) {
-    if (!assignment.starts_with("schedule.training_episodes="))
+    if (!assignment.starts_with("schedule.training_episodes=") && !assignment.starts_with("sac.learner="))
       throw UserError(
           fmt::format("--resume {}: --set {} would change the recorded run; only "
-                      "--set schedule.training_episodes=N (to train longer) is accepted",
+                      "--set schedule.training_episodes=N (to train longer) and sac.learner=… are accepted",
                       o.resume, assignment));
   }
   const fs::path saved_path = fs::path(o.resume) / rl::kRunConfigFile;

@@ -506,6 +506,7 @@ std::string resume_incompatibility(const TrainConfig& saved, const TrainConfig& 
   TrainConfig extended = saved;
   extended.schedule.training_episodes = requested.schedule.training_episodes;
   extended.run.threads = requested.run.threads;  // a resource, not a setting of the run
+  extended.sac.learner = requested.sac.learner;  // how the same maths is computed; both read the checkpoints
   if (to_yaml(extended) == to_yaml(requested)) return "";
   // Name the first differing key: compare the resolved texts line by line (one key per line).
   std::istringstream a(to_yaml(extended)), b(to_yaml(requested));

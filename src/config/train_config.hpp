@@ -150,9 +150,10 @@ void validate(const TrainConfig& config);
 // The fully resolved configuration, readable back by parse_train_config.
 std::string to_yaml(const TrainConfig& config);
 
-// A resumed run continues exactly as recorded; the one change it accepts is more training episodes. Returns ""
-// when `requested` differs from `saved` at most there (and not downwards), else a message naming the first
-// differing key.
+// A resumed run continues exactly as recorded; the changes it accepts are more training episodes, the thread
+// count and the learner implementation (sac.learner: the same maths, either reads the other's checkpoints).
+// Returns "" when `requested` differs from `saved` at most there (episodes not downwards), else a message
+// naming the first differing key.
 std::string resume_incompatibility(const TrainConfig& saved, const TrainConfig& requested);
 
 }  // namespace etank::config

@@ -169,6 +169,7 @@ TEST(ConfigTest, ResumeAcceptsOnlyMoreTrainingEpisodes) {
   const TrainConfig saved = load_train_config(kPendulum);
   EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"schedule.training_episodes=300"})), "");
   EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"run.threads=2"})), "");
+  EXPECT_EQ(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.learner=fused"})), "");
   EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.hidden_layers=[64]"})).find("sac.hidden_layers"),
             std::string::npos);
   EXPECT_NE(resume_incompatibility(saved, load_train_config(kPendulum, {"sac.tau=0.1"})).find("sac.tau"),

@@ -75,6 +75,21 @@ TEST_F(TrainCliTest, ResumeContinuesFromTheLatestCheckpoint) {
   EXPECT_EQ(progress.rows[2][progress.column("env_steps")], "1500");
 }
 
+// A run trained by the autograd learner continues with the fused one: its checkpoint holds the same entries.
+TEST_F(TrainCliTest, ARunResumesWithTheOtherLearner) {
+  const fs::path copy = root_ / "resumed_fused";
+  fs::copy(run_dir(), copy, fs::copy_options::recursive);
+  const auto result = run_etank("train --resume " + copy.string() +
+                                " --set schedule.training_episodes=3 --set sac.learner=fused --threads 1");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const io::CsvTable progress = io::read_csv((copy / "progress.csv").string());
+  ASSERT_EQ(progress.rows.size(), 3u);
+  EXPECT_EQ(progress.rows[2][progress.column("env_steps")], "1500");
+  const auto evaluated = run_etank("evaluate --env pendulum --episodes 1 --policy " + copy.string() + " --out " +
+                                   (root_ / "eval_resumed_fused").string());
+  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.output;
+}
+
 // The saved config is the whole run: a resumed run trains in the same force field, so stopping and resuming
 // gives the same epochs as training straight through (episodes align with epochs here: the tank is off).
 TEST_F(TrainCliTest, AResumedRunKeepsItsForceFieldAndMatchesAnUninterruptedOne) {
