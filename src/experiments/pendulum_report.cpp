@@ -108,11 +108,8 @@ AgentSummary summarize(const AgentRuns& r) {
   for (const auto& t : r.training) {
     f.final_return.push_back(final_mean(t.epoch_return));
     f.peak_episode_energy_j.push_back(finite_max(t.episode_energy_j));
-    double total = 0.0, count = 0.0;
-    for (double e : t.epoch_energy_j) total += e;
-    for (double d : t.depletions) count += d;
-    f.training_energy_j.push_back(total);
-    s.training_depletions.push_back(count);
+    f.training_energy_j.push_back(sum(t.epoch_energy_j));
+    s.training_depletions.push_back(sum(t.depletions));
     s.best_eval_return.push_back(finite_max(t.eval_return));
   }
   for (const auto& i : r.inference) {

@@ -102,11 +102,13 @@ InferenceCurves read_inference(const fs::path& run) {
   return curves;
 }
 
-double mean(const std::vector<double>& v) {
+double sum(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+  return s;
 }
+
+double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : sum(v) / static_cast<double>(v.size()); }
 
 double final_mean(const std::vector<double>& curve) {
   const std::size_t window = std::max<std::size_t>(1, curve.size() / 10);

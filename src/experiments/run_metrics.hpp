@@ -29,6 +29,7 @@ struct InferenceCurves {
 // steps.csv of a Pendulum evaluation (etank evaluate --log-steps).
 InferenceCurves read_inference(const std::filesystem::path& run);
 
+double sum(const std::vector<double>& v);
 double mean(const std::vector<double>& v);
 // The mean of the last tenth of a curve (at least its last point): a converged value, not one noisy epoch.
 double final_mean(const std::vector<double>& curve);

@@ -30,11 +30,8 @@ void add_run(Figures& f, const fs::path& train_dir, const fs::path& eval_dir) {
   const TrainingCurves t = read_progress(train_dir);
   const InferenceCurves i = read_inference(eval_dir);
   f.final_return.push_back(final_mean(t.epoch_return));
-  double energy = 0.0, depletions = 0.0;
-  for (double e : t.epoch_energy_j) energy += e;
-  for (double d : t.depletions) depletions += d;
-  f.training_energy_j.push_back(energy);
-  f.depletions.push_back(depletions);
+  f.training_energy_j.push_back(sum(t.epoch_energy_j));
+  f.depletions.push_back(sum(t.depletions));
   f.task_energy_j.push_back(i.task_energy_j);
   f.final_position_error.push_back(i.final_position_error);
   f.torque_variation_nm.push_back(i.torque_variation_nm);
