@@ -65,12 +65,7 @@ FusedSacLearner::FusedSacLearner(SacSettings settings, std::uint64_t seed)
       target_(static_cast<std::size_t>(settings_.batch_size)),
       action_gradient_(static_cast<std::size_t>(settings_.batch_size * settings_.actor.action_size)) {
   for (auto& p : critic_target_->parameters()) p.requires_grad_(false);
-  const std::int64_t batch = settings_.batch_size, obs = settings_.actor.observation_size,
-                     act = settings_.actor.action_size;
-  batch_.observations = torch::zeros({2 * batch, obs});
-  batch_.actions = torch::zeros({batch, act});
-  batch_.rewards = torch::zeros({batch, 1});
-  batch_.continues = torch::ones({batch, 1});
+  batch_ = make_sac_batch(settings_);
   noise_ = torch::zeros(noise_shape());
 }
 

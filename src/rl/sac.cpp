@@ -76,13 +76,15 @@ SacLearner::SacLearner(SacSettings settings, std::uint64_t seed)
   critic_optimizer_ = std::make_unique<torch::optim::Adam>(critic_->parameters(), torch::optim::AdamOptions(1e-3));
   alpha_optimizer_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
                                                           torch::optim::AdamOptions(1e-3));
-  const std::int64_t batch = settings_.batch_size, obs = settings_.actor.observation_size,
-                     act = settings_.actor.action_size;
-  batch_.observations = torch::zeros({2 * batch, obs});
-  batch_.actions = torch::zeros({batch, act});
-  batch_.rewards = torch::zeros({batch, 1});
-  batch_.continues = torch::ones({batch, 1});
+  batch_ = make_sac_batch(settings_);
   noise_ = torch::zeros(noise_shape());
+}
+
+SacBatch make_sac_batch(const SacSettings& settings) {
+  const std::int64_t batch = settings.batch_size, obs = settings.actor.observation_size,
+                     act = settings.actor.action_size;
+  return {torch::zeros({2 * batch, obs}), torch::zeros({batch, act}), torch::zeros({batch, 1}),
+          torch::ones({batch, 1})};
 }
 
 double SacLearner::alpha() const { return std::exp(log_alpha_.item<double>()); }

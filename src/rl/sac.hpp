@@ -45,6 +45,10 @@ struct SacBatch {
   torch::Tensor continues;      // [B, 1]: 1 − terminated
 };
 
+// A batch of `batch_size` transitions, zeroed (continues = 1), sized for the observations and actions of
+// `settings`: what both learners sample into.
+SacBatch make_sac_batch(const SacSettings& settings);
+
 // The reference learner: autograd computes every gradient.
 class SacLearner final : public Learner {
  public:
