@@ -7,6 +7,17 @@ include(GoogleTest)
 add_library(etank_test_main STATIC support/test_main.cpp)
 target_link_libraries(etank_test_main PUBLIC etank_runtime GTest::gtest PRIVATE etank_warnings)
 
+# The source tree's and the etank binary's paths (support/test_paths.hpp says why they are a generated file).
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp" CONTENT
+"#include \"support/test_paths.hpp\"
+namespace etank::test {
+const char* source_dir() { return \"${PROJECT_SOURCE_DIR}\"; }
+const char* etank_binary() { return \"$<TARGET_FILE:etank>\"; }
+}  // namespace etank::test
+")
+add_library(etank_test_paths STATIC "${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp")
+target_include_directories(etank_test_paths PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
 # etank_add_test(NAME SOURCES... LIBS ... [LONG]): one gtest binary. It is one CTest test: a test process
 # that links libtorch takes ~1 s to start (~3 s under ASan), more than most of our tests take to run, so one
 # process per binary instead of one per test case saves most of the suite's time. LONG binaries (minutes per
@@ -19,9 +30,7 @@ function(etank_add_test name)
   else()
     set(test_main GTest::gtest_main)
   endif()
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ${test_main} GTest::gtest etank_warnings)
-  target_compile_definitions(${name} PRIVATE ETANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                              ETANK_BINARY="$<TARGET_FILE:etank>")
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ${test_main} GTest::gtest etank_test_paths etank_warnings)
   if(ARG_LONG)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                          PROPERTIES ENVIRONMENT "ETANK_ASSETS=${ETANK_ASSET_DIR}" COST 1000)

@@ -6,7 +6,8 @@ add_library(etank_sim
   joint_velocity_transducer.cpp
   mujoco_env.cpp)
 # The installed assets are found relative to the installed library; the source tree's are the build tree's.
-target_compile_definitions(etank_sim PRIVATE ETANK_ASSET_DIR="${ETANK_ASSET_DIR}"
-                                             ETANK_INSTALLED_ASSETS_FROM_LIB="${ETANK_LIB_TO_DATA}/assets")
+# On model.cpp alone: an absolute path on a file's command line makes it a ccache miss in every other checkout.
+set_source_files_properties(model.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ETANK_ASSET_DIR=\"${ETANK_ASSET_DIR}\";ETANK_INSTALLED_ASSETS_FROM_LIB=\"${ETANK_LIB_TO_DATA}/assets\"")
 target_link_libraries(etank_sim PUBLIC etank_core etank_tank etank_io mujoco::mujoco fmt::fmt PRIVATE etank_warnings)
 etank_library(etank_sim COMPONENT sim)

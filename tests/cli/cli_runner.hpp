@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include "support/test_paths.hpp"
 
 namespace etank::testing_support {
 
@@ -26,7 +27,7 @@ inline CommandResult run_command(const std::string& command) {
 }
 
 inline CommandResult run_etank(const std::string& arguments) {
-  return run_command(std::string(ETANK_BINARY) + " " + arguments);
+  return run_command(std::string(etank::test::etank_binary()) + " " + arguments);
 }
 
 inline std::size_t line_count(const std::string& text) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../cli/cli_runner.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank {
 namespace {
@@ -75,13 +76,13 @@ std::string with_smoke_budget(std::string command) {
                " --set sac.hidden_layers=[16,16] --threads 1";
   command = std::regex_replace(command, std::regex("--profile (quick|paper)"), "--profile smoke --seeds 0");
   if (command.find(" reproduce door ") != std::string::npos) command += " --episodes 3";
-  return std::regex_replace(command, std::regex("^\\$etank "), std::string(ETANK_BINARY) + " ");
+  return std::regex_replace(command, std::regex("^\\$etank "), std::string(etank::test::etank_binary()) + " ");
 }
 
 TEST(ReadmeTour, EveryCommandRunsAsWrittenAndWritesWhatItSays) {
   if (std::getenv("ETANK_SANITIZED")) GTEST_SKIP() << "the tour is the release suite's (each step is also tested "
                                                        "under the sanitizers by its own test)";
-  const std::vector<std::string> lines = tour_block(read_text(fs::path(ETANK_SOURCE_DIR) / "README.md"));
+  const std::vector<std::string> lines = tour_block(read_text(fs::path(etank::test::source_dir()) / "README.md"));
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines.front(), "etank=build/release/src/cli/etank") << "the tour names the binary scripts/build makes";
   const std::vector<TourStep> steps = tour_steps(lines);
@@ -90,7 +91,7 @@ TEST(ReadmeTour, EveryCommandRunsAsWrittenAndWritesWhatItSays) {
   const fs::path work = fs::temp_directory_path() / ("etank_readme_tour_" + std::to_string(::getpid()));
   fs::remove_all(work);
   fs::create_directories(work);
-  fs::create_directory_symlink(fs::path(ETANK_SOURCE_DIR) / "configs", work / "configs");
+  fs::create_directory_symlink(fs::path(etank::test::source_dir()) / "configs", work / "configs");
   for (const TourStep& step : steps) {
     const std::string command = "cd " + work.string() + " && timeout -k 5 600 " + with_smoke_budget(step.command);
     const auto result = testing_support::run_command(command);

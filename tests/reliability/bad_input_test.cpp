@@ -15,6 +15,7 @@
 
 #include "../cli/cli_runner.hpp"
 #include "reliability_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank::testing_support {
 namespace {
@@ -281,7 +282,7 @@ TEST_P(BadInputTest, FailsWithOneLineAndLeavesNothingBehind) {
   if (input.prepare) input.prepare(ws);
   const auto before = snapshot(ws);
   const std::string command = "cd " + ws.string() + " && " + substitute(input.environment, ws) +
-                              " timeout -k 5 120 " + ETANK_BINARY + " " + substitute(input.arguments, ws);
+                              " timeout -k 5 120 " + etank::test::etank_binary() + " " + substitute(input.arguments, ws);
   const CommandResult result = run_command(command);
   EXPECT_NE(result.exit_code, 124) << "hung: " << command;
   EXPECT_LT(result.exit_code, 128) << "crashed: " << command << "\n" << result.output;

@@ -17,6 +17,7 @@
 
 #include "reliability_support.hpp"
 #include "rl/torchscript.hpp"
+#include "support/test_paths.hpp"
 
 extern char** environ;
 
@@ -39,7 +40,7 @@ std::string tiny_config_yaml() {
 }
 
 pid_t spawn_etank(const std::vector<std::string>& arguments, const fs::path& log) {
-  std::vector<std::string> argv_storage = {ETANK_BINARY};
+  std::vector<std::string> argv_storage = {etank::test::etank_binary()};
   argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
   for (auto& argument : argv_storage) argv.push_back(argument.data());

@@ -14,6 +14,7 @@
 #include "fuzz/policy_spec_harness.hpp"
 #include "fuzz/train_config_harness.hpp"
 #include "reliability_support.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank::testing_support {
 namespace {
@@ -24,7 +25,7 @@ using Harness = std::function<void(std::string_view)>;
 int replay(const std::string& target, const Harness& harness) {
   int inputs = 0;
   for (const char* kind : {"corpus", "regressions"}) {
-    const fs::path directory = fs::path(ETANK_SOURCE_DIR) / "fuzz" / kind / target;
+    const fs::path directory = fs::path(etank::test::source_dir()) / "fuzz" / kind / target;
     if (!fs::is_directory(directory)) continue;
     for (const auto& entry : fs::directory_iterator(directory)) {
       if (!entry.is_regular_file()) continue;
@@ -46,7 +47,7 @@ TEST(FuzzRegression, CheckpointInputs) { EXPECT_GT(replay("checkpoint", fuzzing:
 
 // The one-line refusal a saved checkpoint crasher gets ("" if it loads).
 std::string checkpoint_refusal(const std::string& regression) {
-  const std::string input = read_text(fs::path(ETANK_SOURCE_DIR) / "fuzz/regressions/checkpoint" / regression);
+  const std::string input = read_text(fs::path(etank::test::source_dir()) / "fuzz/regressions/checkpoint" / regression);
   try {
     fuzzing::load_checkpoint_input(input);
   } catch (const UserError& error) {

@@ -6,12 +6,13 @@
 
 #include "config/train_config.hpp"
 #include "io/error.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank::config {
 namespace {
 
-const std::string kPendulum = std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml";
-const std::string kDoor = std::string(ETANK_SOURCE_DIR) + "/configs/door.yaml";
+const std::string kPendulum = std::string(etank::test::source_dir()) + "/configs/pendulum.yaml";
+const std::string kDoor = std::string(etank::test::source_dir()) + "/configs/door.yaml";
 
 std::string error_of(const std::vector<std::string>& overrides, const std::string& path = kPendulum) {
   try {

@@ -16,8 +16,9 @@
 // down scores ≈ 167 (r = 1/3 per step), spinning with constant torque ≈ 270; above 400 the rod must be
 // swung up within ~2 s and held near the top (r ≈ 0.95) for the rest of the episode.
 //
-// Under sanitizers (ETANK_SANITIZED, ~7× slower) the budget is halved and the bar is 250: the policy must
-// pump energy into the swing, well above hanging (167).
+// Under sanitizers (ETANK_SANITIZED, ~7× slower) the budget is a third and the bar is 250: the policy must
+// pump energy into the swing, well above hanging (167). The tank-off case is the release suite's alone there
+// (its code paths are a subset of the Extended Termination case's).
 //
 // Per-seed returns on both kernels (the figures these constants were chosen from) are in the note of the
 // commit that set them and in docs/results/learning-test.md.
@@ -36,6 +37,7 @@
 #include "rl/sac_policy.hpp"
 #include "runtime/blas.hpp"
 #include "rl/trainer.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank::rl {
 namespace {
@@ -64,7 +66,7 @@ config::TrainConfig learning_config(std::uint64_t seed, const std::vector<std::s
       "exploration.log_std_init=-1",    "run.seed=" + std::to_string(seed),
       "run.checkpoint_every_epochs=" + std::to_string(5 * kEpochs)};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return config::load_train_config(std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml", overrides);
+  return config::load_train_config(std::string(etank::test::source_dir()) + "/configs/pendulum.yaml", overrides);
 }
 
 struct SeedOutcome {
@@ -127,6 +129,10 @@ int seeds_clearing_the_bar(const std::vector<SeedOutcome>& outcomes) {
 }
 
 TEST(LearningTest, SwingsUpAndHoldsWithTheTankOff) {
+  // Under sanitizers the Extended Termination case below runs the same learner and trainer with the tank's
+  // gate and termination on top, so this case would add minutes of the suite's time and no code path.
+  if (sanitized()) GTEST_SKIP() << "the release suite's; under sanitizers its code paths run in the Extended "
+                                   "Termination case";
   const auto outcomes = train_every_seed("off", {});
   EXPECT_GE(seeds_clearing_the_bar(outcomes), kRequiredSeeds)
       << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;

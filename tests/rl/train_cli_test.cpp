@@ -9,13 +9,14 @@
 
 #include "../cli/cli_runner.hpp"
 #include "io/csv.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank {
 namespace {
 namespace fs = std::filesystem;
 using testing_support::run_etank;
 
-const std::string kConfig = std::string(ETANK_SOURCE_DIR) + "/configs/pendulum.yaml";
+const std::string kConfig = std::string(etank::test::source_dir()) + "/configs/pendulum.yaml";
 const std::string kSchedule =
     " --set schedule.training_episode_steps=500 --set schedule.learning_starts=250 --set schedule.train_freq=100"
     " --set schedule.gradient_steps=10 --set evaluation.every_episodes=1 --set sac.batch_size=32"

@@ -9,6 +9,7 @@
 
 #include "../cli/cli_runner.hpp"
 #include "io/csv.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank {
 namespace {
@@ -137,7 +138,7 @@ TEST_F(EvaluateCli, BadInputIsOneLineNonZeroExitAndNoOutput) {
   const fs::path out = root_ / "out";
   for (const Case& c : cases) {
     const auto result =
-        run_command(c.environment + ETANK_BINARY + " evaluate " + c.arguments + " --out " + out.string());
+        run_command(c.environment + etank::test::etank_binary() + " evaluate " + c.arguments + " --out " + out.string());
     EXPECT_EQ(result.exit_code, 2) << c.arguments << ": " << result.output;
     EXPECT_EQ(line_count(result.output), 1u) << c.arguments << ": " << result.output;
     EXPECT_EQ(result.output.rfind("etank: error: ", 0), 0u) << result.output;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../cli/cli_runner.hpp"
+#include "support/test_paths.hpp"
 
 namespace etank {
 namespace {
@@ -104,7 +105,7 @@ class SlurmLauncher : public ::testing::Test {
 
 TEST_F(SlurmLauncher, ATwoByTwoSweepRunsThroughSlurm) {
   const fs::path out = dir_ / "sweep";
-  const auto r = run_etank("sweep --profile smoke --seeds 0 --config " + std::string(ETANK_SOURCE_DIR) +
+  const auto r = run_etank("sweep --profile smoke --seeds 0 --config " + std::string(etank::test::source_dir()) +
                            "/configs/pendulum.yaml --grid sac.actor_lr=0.001,0.003 --e0-scale 0.5,1 --out " +
                            out.string() + " --launcher slurm --wait");
   ASSERT_EQ(r.exit_code, 0) << r.output;
