@@ -53,5 +53,17 @@ function(etank_use_torch_pch target)
   endif()
 endfunction()
 etank_use_torch_pch(etank_rl)
+# ccache and the precompiled header: GCC writes different bytes each time it compiles the same .gch, so files
+# compiled against one would never hit ccache in another checkout (CI's clean clone). With
+# pch_external_checksum (scripts/build sets it) ccache hashes this .sum instead of the .gch: what the header's
+# content depends on beyond its users' own command lines (which carry every flag) — the header it
+# precompiles, the compiler, and libtorch's package version.
+if(ETANK_PRECOMPILE_TORCH)
+  execute_process(COMMAND dpkg-query -W -f=\${Version} libtorch-dev OUTPUT_VARIABLE etank_libtorch_package
+                  ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/etank_rl.dir/cmake_pch.hxx.gch.sum"
+       "<torch/torch.h> Torch ${Torch_VERSION} libtorch-dev ${etank_libtorch_package} "
+       "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_COMPILER}\n")
+endif()
 etank_library(etank_rl_data COMPONENT rl HEADERS rl)
 etank_library(etank_rl COMPONENT rl HEADERS NONE)
