@@ -1,5 +1,6 @@
 #include "tank/multi_port_tank.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,23 +20,25 @@ MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> por
       level_gate_(shared.threshold_j, shared.smooth_band_j, shared.smooth_profile),
       level_j_(shared.initial_energy_j) {
   validate(config_);
-  if (ports.empty()) fail("multi-port tank: needs at least one port");
+  try {
+    validate_ports(ports);
+  } catch (const std::invalid_argument& error) {
+    fail(std::string("multi-port tank: ") + error.what());
+  }
+  total_limit_w_ = config_.power_limit_w;
   ports_.reserve(ports.size());
   for (auto& port : ports) {
-    if (port.name.empty()) fail("multi-port tank: a port has an empty name");
-    for (const auto& earlier : ports_) {
-      if (earlier.config.name == port.name) fail("multi-port tank: port '" + port.name + "' is named twice");
-    }
-    if (port.dofs == 0) fail("multi-port tank: port '" + port.name + "' has 0 dofs");
-    if (port.power_limit_w && !(std::isfinite(*port.power_limit_w) && *port.power_limit_w > 0.0)) {
-      fail("multi-port tank: port '" + port.name + "' power_limit_w = " + std::to_string(*port.power_limit_w) +
-           ": must be a finite power > 0 W");
-    }
     Port entry;
     entry.first = dofs_;
     dofs_ += port.dofs;
+    entry.limit_w = port.power_limit_w;
     entry.config = std::move(port);
     ports_.push_back(std::move(entry));
+  }
+  if (ports_.size() == 1 && total_limit_w_) {
+    Port& only = ports_.front();
+    only.limit_w = only.limit_w ? std::min(*only.limit_w, *total_limit_w_) : *total_limit_w_;
+    total_limit_w_.reset();
   }
 }
 
@@ -80,19 +83,19 @@ double MultiPortTank::port_factor(const Port& port, double level_factor, std::sp
                                   double& predicted_power_w) const {
   // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it.
   power_w = dot(w.subspan(port.first, port.config.dofs), qdot.subspan(port.first, port.config.dofs));
-  const double factor = port.config.power_limit_w && level_factor > 0.0
-                            ? power_limited_factor(level_factor, power_w, *port.config.power_limit_w)
+  const double factor = port.limit_w && level_factor > 0.0
+                            ? power_limited_factor(level_factor, power_w, *port.limit_w)
                             : level_factor;
   predicted_power_w = std::max(0.0, factor * power_w);
   return factor;
 }
 
-bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
+void MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
   require_dofs(w.size(), "torque");
   require_dofs(qdot.size(), "joint velocity");
-  require_dofs(w_bar.size(), "gated torque");
   const double level_factor = gate_factor();
-  // Pass 1: the ports' own factors and the total outflow they predict; pass 2 scales. No storage per port.
+  // Pass 1: the ports' own factors and the total outflow they predict; pass 2 applies the total's share.
+  // No storage per call.
   double total_power_w = 0.0;
   // Σ w_pᵀq̇_p before any factor: NaN/Inf anywhere in w or q̇ makes it non-finite, while the predicted
   // outflows alone would hide a NaN (max(0, NaN) is 0) and let it through to w̄.
@@ -111,14 +114,32 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot
     }
     fail("multi-port tank: predicted power overflows");
   }
-  const double total_share = config_.power_limit_w && total_power_w > *config_.power_limit_w
-                                 ? *config_.power_limit_w / total_power_w
-                                 : 1.0;
+  if (total_limit_w_ && total_power_w > *total_limit_w_) {
+    const double total_share = *total_limit_w_ / total_power_w;
+    for (const auto& port : ports_) port.factor *= total_share;
+  }
+}
+
+bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
+  require_dofs(w_bar.size(), "gated torque");
+  compute_factors(w, qdot);
   bool passed = false;
   for (const auto& port : ports_) {
-    const double factor = port.factor * total_share;
-    scale_torque(factor, w.subspan(port.first, port.config.dofs), w_bar.subspan(port.first, port.config.dofs));
-    passed = passed || factor > 0.0;
+    scale_torque(port.factor, w.subspan(port.first, port.config.dofs),
+                 w_bar.subspan(port.first, port.config.dofs));
+    passed = passed || port.factor > 0.0;
+  }
+  return passed;
+}
+
+bool MultiPortTank::gate_factors(std::span<const double> w, std::span<const double> qdot,
+                                 std::span<double> factor_per_dof) const {
+  require_dofs(factor_per_dof.size(), "factor per dof");
+  compute_factors(w, qdot);
+  bool passed = false;
+  for (const auto& port : ports_) {
+    for (std::size_t i = 0; i < port.config.dofs; ++i) factor_per_dof[port.first + i] = port.factor;
+    passed = passed || port.factor > 0.0;
   }
   return passed;
 }

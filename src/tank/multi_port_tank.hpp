@@ -28,15 +28,9 @@
 #include <vector>
 
 #include "tank/energy_tank.hpp"
+#include "tank/tank_ports.hpp"
 
 namespace etank::tank {
-
-/// One named port of a MultiPortTank: a contiguous slice of the torque vector.
-struct TankPort {
-  std::string name;                     ///< non-empty, unique within the tank
-  std::size_t dofs = 1;                 ///< >= 1: this port's entries in the torque vector
-  std::optional<double> power_limit_w;  ///< P_p [W], finite, > 0
-};
 
 /// Several ports sharing one level (rules above). Not thread-safe. Allocates only in its constructor and in
 /// port_index() (and in the message of an exception); gate and update never do.
@@ -65,6 +59,11 @@ class MultiPortTank {
   /// entries like w and w_bar). \return whether any torque passed. \throws std::invalid_argument on size
   /// mismatch or non-finite w or q̇ (w_bar untouched).
   bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
+  /// The factors that gate() applies, one per entry of the torque vector (each port's α_p over its slice),
+  /// for callers that scale something else than the torque itself (a simulator's actuator controls).
+  /// Checks as gate() does. \return whether any factor is > 0.
+  bool gate_factors(std::span<const double> w, std::span<const double> qdot,
+                    std::span<double> factor_per_dof) const;
   double gate_factor() const;  ///< σ(e) of the shared level, in [0, 1]; never throws
 
   /// Accounts one interval (torque w [N·m] held, displacement Δq [rad], dofs() entries each).
@@ -85,6 +84,8 @@ class MultiPortTank {
  private:
   struct Port {
     TankPort config;
+    std::optional<double> limit_w;  // the limit its factor applies: its own, or with one port the tighter
+                                    // of its own and the total
     std::size_t first = 0;  // index of its first entry in the torque vector
     EnergyBooks books;
     mutable double factor = 0.0;  // gate's scratch between its two passes (no storage per call)
@@ -93,9 +94,12 @@ class MultiPortTank {
   double port_factor(const Port& port, double level_factor, std::span<const double> w,
                      std::span<const double> qdot, double& power_w, double& predicted_power_w) const;
   void require_dofs(std::size_t size, const char* what) const;
+  // Sets every port's final factor (port limit, then the total's share) in Port::factor; checks w and q̇.
+  void compute_factors(std::span<const double> w, std::span<const double> qdot) const;
 
   TankConfig config_;
   LevelGate level_gate_;
+  std::optional<double> total_limit_w_;  // config_.power_limit_w, unless one port applies it as its own
   std::vector<Port> ports_;
   std::size_t dofs_ = 0;
   EnergyBooks books_;

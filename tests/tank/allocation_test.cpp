@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "tank/configured_tank.hpp"
 #include "tank/energy_tank.hpp"
 #include "tank/passivity_monitor.hpp"
 
@@ -36,6 +37,27 @@ TEST(TankAllocation, GateUpdateAndMonitorAllocateNothing) {
   auto* probe = new std::vector<double>(3);
   delete probe;
   EXPECT_GT(testing_support::allocations_so_far() - before, 0);
+}
+
+TEST(TankAllocation, AConfiguredTankOfPortsGatesAndUpdatesWithoutAllocating) {
+  TankConfig config;
+  config.initial_energy_j = 5.0;
+  config.smooth_band_j = 1.0;
+  config.power_limit_w = 30.0;
+  ConfiguredTank tank(config, {{"arm", 5, 20.0}, {"gripper", 2, std::nullopt}});
+  const std::vector<double> w(7, 1.0), qdot(7, 2.0), dq(7, 0.01);
+  std::vector<double> factors(7), w_bar(7);
+  const long before = testing_support::allocations_so_far();
+  for (int k = 0; k < 1000; ++k) {  // through the band and past depletion
+    tank.gate_factors(w, qdot, factors);
+    for (int i = 0; i < 7; ++i) w_bar[i] = factors[i] * w[i];
+    tank.update_with_displacement(w_bar, dq);
+    (void)tank.port_spent(0);
+    (void)tank.level_change_j();
+  }
+  tank.reset();
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
+  EXPECT_EQ(tank.level(), 5.0);
 }
 
 }  // namespace

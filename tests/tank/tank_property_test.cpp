@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tank/configured_tank.hpp"
 #include "tank/energy_tank.hpp"
 #include "tank/multi_port_tank.hpp"
 
@@ -228,6 +229,48 @@ RC_GTEST_PROP(TankVariantProperties, OnePortTankIsAnEnergyTankBitForBit, ()) {
     RC_ASSERT(single.level() == multi.level());
     RC_ASSERT(single.books().spent_quanta() == multi.books().spent_quanta());
     RC_ASSERT(single.books().refilled_quanta() == multi.books().refilled_quanta());
+  }
+}
+
+// The configuration an environment selects: a tank with one port, whichever of the total and the port's
+// limit is set (or both), gives the plain tank's factors and books bit for bit, so `--tank-ports NAME:N` over
+// every joint changes nothing but the logs' port columns.
+RC_GTEST_PROP(TankVariantProperties, AConfiguredOnePortTankIsThePlainTankBitForBitWhicheverLimitIsSet, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  TankConfig config = *variant_config();
+  if (*rc::gen::arbitrary<bool>()) {
+    config.rule = UpdateRule::exact;
+    config.max_energy_j = config.initial_energy_j + 1.0;
+  }
+  // Where the limit goes: 0 the total, 1 the port, 2 both (the port's looser: the total's binds).
+  const int placement = *rc::gen::inRange(0, 3);
+  TankConfig shared = config;
+  std::optional<double> port_limit;
+  if (config.power_limit_w && placement == 1) {
+    shared.power_limit_w.reset();
+    port_limit = config.power_limit_w;
+  } else if (config.power_limit_w && placement == 2) {
+    port_limit = 2.0 * *config.power_limit_w;
+  }
+  ConfiguredTank plain(config);
+  ConfiguredTank one_port(shared, {{"all", static_cast<std::size_t>(dofs), port_limit}});
+  RC_ASSERT(one_port.port_count() == 1u);
+  const auto steps = *velocity_trajectory(dofs);
+  std::vector<double> factor_a(dofs), factor_b(dofs), a(dofs), b(dofs), dq(dofs);
+  for (const auto& step : steps) {
+    plain.gate_factors(step.torque_nm, step.velocity_rad_s, factor_a);
+    one_port.gate_factors(step.torque_nm, step.velocity_rad_s, factor_b);
+    RC_ASSERT(std::memcmp(factor_a.data(), factor_b.data(), factor_a.size() * sizeof(double)) == 0);
+    for (int i = 0; i < dofs; ++i) {
+      a[i] = factor_a[i] * step.torque_nm[i];
+      b[i] = factor_b[i] * step.torque_nm[i];
+      dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
+    }
+    RC_ASSERT(plain.update_with_displacement(a, dq) == one_port.update_with_displacement(b, dq));
+    RC_ASSERT(plain.level() == one_port.level());
+    RC_ASSERT(plain.books().spent_quanta() == one_port.books().spent_quanta());
+    RC_ASSERT(plain.books().refilled_quanta() == one_port.books().refilled_quanta());
+    RC_ASSERT(one_port.port_books(0).spent_quanta() == one_port.books().spent_quanta());
   }
 }
 
