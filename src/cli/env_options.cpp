@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/error.hpp"
+#include "tank/tank_ports.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
 
@@ -71,6 +72,12 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
     command.add_option("--tank-refill-stop", options.tank_refill_stop_j,
                        described("Level at or above which refills are refused [J] (exact rule only; default: none)",
                                  set, "tank.refill_stop_j"));
+    command.add_option("--tank-ports", options.tank_ports,
+                       described("Named ports sharing the tank's level, each with its own books (energy_spent_NAME "
+                                 "in the logs) and optional power limit [W]: NAME:DOFS[@WATTS],... naming the "
+                                 "environment's joint groups in order (door: arm:7,gripper:2; pendulum: hinge:1), "
+                                 "e.g. arm:7@50,gripper:2",
+                                 set, "tank.ports", "none, one tank over every joint"));
   }
   command.add_option("--force", options.force,
                      described("Constant external force on a body, world frame [N], from agent step STEP on: "
@@ -109,6 +116,7 @@ stack::EnvConfig to_env_config(const EnvOptions& options, TankFlagCheck check) {
   config.tank.smooth_band_j = options.tank_smooth_band_j;
   config.tank.power_limit_w = options.tank_power_limit_w;
   config.tank.refill_stop_j = options.tank_refill_stop_j;
+  if (options.tank_ports) config.tank_ports = parsed_flag("--tank-ports", tank::parse_tank_ports, *options.tank_ports);
   try {
     if (check == TankFlagCheck::alone) tank::validate(config.tank);
   } catch (const std::invalid_argument& error) {
@@ -141,6 +149,7 @@ nlohmann::json to_json(const EnvOptions& options) {
       options.tank_power_limit_w ? nlohmann::json(*options.tank_power_limit_w) : nlohmann::json(nullptr);
   json["tank_refill_stop_j"] =
       options.tank_refill_stop_j ? nlohmann::json(*options.tank_refill_stop_j) : nlohmann::json(nullptr);
+  json["tank_ports"] = options.tank_ports ? nlohmann::json(*options.tank_ports) : nlohmann::json(nullptr);
   json["force"] = options.force ? nlohmann::json(*options.force) : nlohmann::json(nullptr);
   json["force_periodic"] = options.periodic_force ? nlohmann::json(*options.periodic_force) : nlohmann::json(nullptr);
   return json;

@@ -2,7 +2,8 @@
 // The environment flags shared by the commands that run an environment (evaluate, train, task-energy):
 //   --env NAME  --tank off|inference|extended_termination|extended_state  --tank-init E  --tank-threshold EPS
 //   --tank-rule no_refill|exact  --tank-max E  --tank-smooth-band B  --tank-smooth-profile cosine|linear
-//   --tank-power-limit P  --tank-refill-stop E  --force BODY:FX,FY,FZ[@STEP]  --passivity-tol J
+//   --tank-power-limit P  --tank-refill-stop E  --tank-ports NAME:DOFS[@WATTS],...
+//   --force BODY:FX,FY,FZ[@STEP]  --passivity-tol J
 // Values are checked when converted (to_env_config), so every mistake is one UserError line naming the flag.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct EnvOptions {
   std::string tank_smooth_profile = "cosine";
   std::optional<double> tank_power_limit_w;
   std::optional<double> tank_refill_stop_j;
+  std::optional<std::string> tank_ports;  // tank/tank_ports.hpp's text form, e.g. arm:7@50,gripper:2
   std::optional<std::string> force;
   std::optional<std::string> periodic_force;
   double passivity_tolerance_j = 1e-6;

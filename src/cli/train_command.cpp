@@ -133,6 +133,7 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   if (given(command, "--tank-smooth-profile")) c.tank.smooth_profile = flags.tank.smooth_profile;
   if (given(command, "--tank-power-limit")) c.tank.power_limit_w = flags.tank.power_limit_w;
   if (given(command, "--tank-refill-stop")) c.tank.refill_stop_j = flags.tank.refill_stop_j;
+  if (given(command, "--tank-ports")) c.tank.ports = flags.tank_ports;
   config::validate(c);
   return c;
 }

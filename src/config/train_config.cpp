@@ -38,6 +38,7 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("smooth_profile", c.tank.smooth_profile);
   v.field("power_limit_w", c.tank.power_limit_w);
   v.field("refill_stop_j", c.tank.refill_stop_j);
+  v.field("ports", c.tank.ports);
   v.section("sac");
   v.field("learner", c.sac.learner);
   v.field("actor_lr", c.sac.actor_lr);
@@ -270,6 +271,51 @@ class Reader {
     }
   }
 
+  // A list of {name, dofs, power_limit_w} maps, or one string in the --tank-ports syntax. Each port's checks
+  // (names, dofs, limits) are validate()'s, naming tank.ports.
+  void read_value(const std::string& key, const YAML::Node& value, std::vector<tank::TankPort>& out) const {
+    constexpr const char* kExpected = "a list of ports like [{name: arm, dofs: 7, power_limit_w: 50}] or 'arm:7@50'";
+    out.clear();
+    if (value.IsScalar()) {
+      try {
+        out = tank::parse_tank_ports(value.Scalar());
+      } catch (const std::invalid_argument& error) {
+        fail(fmt::format("{}.{}: {}", section_, key, error.what()));
+      }
+      return;
+    }
+    if (!value.IsSequence()) type_error(key, value, kExpected);
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const YAML::Node item = value[i];
+      const std::string where = fmt::format("{}.{}[{}]", section_, key, i);
+      if (!item.IsMap()) fail(fmt::format("{}: expected {{name: NAME, dofs: N, power_limit_w: W}}, got '{}'", where, scalar_text(item)));
+      tank::TankPort port;
+      for (const auto& entry : item) {
+        const std::string field = entry.first.as<std::string>();
+        const YAML::Node& field_value = entry.second;
+        if (field == "name") {
+          if (!field_value.IsScalar()) fail(fmt::format("{}.name: expected a string", where));
+          port.name = field_value.Scalar();
+        } else if (field == "dofs") {
+          int dofs = 0;
+          if (!field_value.IsScalar() || !YAML::convert<int>::decode(field_value, dofs) || dofs < 0)
+            fail(fmt::format("{}.dofs: expected a number of joints >= 1, got '{}'", where, scalar_text(field_value)));
+          port.dofs = static_cast<std::size_t>(dofs);
+        } else if (field == "power_limit_w") {
+          if (field_value.IsNull()) continue;
+          double limit = 0.0;
+          if (!field_value.IsScalar() || !YAML::convert<double>::decode(field_value, limit))
+            fail(fmt::format("{}.power_limit_w: expected a number, got '{}'", where, scalar_text(field_value)));
+          port.power_limit_w = limit;
+        } else {
+          fail(fmt::format("{}: unknown key '{}'; a port has name, dofs, power_limit_w", where, field));
+        }
+      }
+      if (!item["dofs"]) fail(fmt::format("{}: needs dofs (the port's number of joints)", where));
+      out.push_back(std::move(port));
+    }
+  }
+
   void finish_section() {
     if (section_.empty() || !node_ || !node_.IsMap()) return;
     for (const auto& entry : node_) {
@@ -331,6 +377,16 @@ class Writer {
   }
   void field(const std::string& key, const std::vector<int>& value) {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << value;
+  }
+  void field(const std::string& key, const std::vector<tank::TankPort>& ports) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const tank::TankPort& port : ports) {
+      out_ << YAML::BeginMap << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << port.name;
+      out_ << YAML::Key << "dofs" << YAML::Value << port.dofs;
+      if (port.power_limit_w) out_ << YAML::Key << "power_limit_w" << YAML::Value << number_text(*port.power_limit_w);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
   }
   void done() {
     if (open_) out_ << YAML::EndMap;
@@ -410,6 +466,13 @@ void validate(const TrainConfig& c) {
       range_error("tank.refill_stop_j", number_text(stop), "must be finite and > tank.threshold_j");
     if (c.tank.max_energy_j && stop > *c.tank.max_energy_j)
       range_error("tank.refill_stop_j", number_text(stop), "must be <= tank.max_energy_j");
+  }
+  if (!c.tank.ports.empty()) {
+    try {
+      tank::validate_ports(c.tank.ports);
+    } catch (const std::invalid_argument& error) {
+      range_error("tank.ports", fmt::format("'{}'", tank::to_string(c.tank.ports)), error.what());
+    }
   }
 
   require_positive("sac.actor_lr", c.sac.actor_lr);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tank/energy_tank.hpp"
+#include "tank/tank_ports.hpp"
 #include "tank/tank_mode.hpp"
 
 namespace etank::config {
@@ -44,7 +45,7 @@ struct EnvSection {
 };
 
 // Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max,
-// --tank-smooth-band, --tank-smooth-profile, --tank-power-limit, --tank-refill-stop).
+// --tank-smooth-band, --tank-smooth-profile, --tank-power-limit, --tank-refill-stop, --tank-ports).
 struct TankSection {
   tank::TankMode mode = tank::TankMode::off;
   double initial_energy_j = 1e6;              // e0 [J]; with mode off the tank only measures ê_k
@@ -55,6 +56,9 @@ struct TankSection {
   tank::GateProfile smooth_profile = tank::GateProfile::cosine;
   std::optional<double> power_limit_w;        // P_max [W]: outflow per physics step <= P_max·T (predicted)
   std::optional<double> refill_stop_j;        // refills refused at or above this level [J], exact rule only
+  // Named ports sharing the level (empty: the paper's single tank). YAML: a list of
+  // {name: arm, dofs: 7, power_limit_w: 50} (power_limit_w optional), or the flag's text "arm:7@50,gripper:2".
+  std::vector<tank::TankPort> ports;
 };
 
 struct SacSection {

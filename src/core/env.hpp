@@ -27,6 +27,7 @@ struct EnvSpec {
   double control_dt_s = 0.0;                     // agent step = control_dt_s / physics_dt_s substeps
   int max_episode_steps = 0;                     // time limit, in agent steps
   std::size_t joint_count = 0;                   // actuated joints the tank accounts
+  std::vector<std::string> tank_port_names;      // the tank's named ports, in order (empty: a plain tank)
   std::vector<std::string> metric_names;         // task metrics reported per step, e.g. "position_error"
 };
 
@@ -36,6 +37,8 @@ struct StepInfo {
   double delta_e_j = 0.0;                        // energy that left the tank in this step (sum of substeps)
   double tank_level_j = 0.0;                     // e_{k+1}
   double energy_spent_j = 0.0;                   // ê_{k+1}, since the last reset
+  std::span<const double> tank_port_spent_j;     // ê_{k+1} of each spec().tank_port_names (they add up to
+                                                 // energy_spent_j exactly in the tank's books); empty if none
   bool tank_depleted = false;                    // level <= ε
   double mech_energy_j = kNotAvailable;          // E_{k+1}: MuJoCo's potential + kinetic energy
   double port_work_j = 0.0;                      // W_k: work of external wrenches (force field) in this step

@@ -37,6 +37,9 @@ sim::TaskSpec door_task() {
   task.control_dt_s = 0.02;  // 50 Hz
   task.max_episode_steps = 500;
   task.metric_names = {"hinge_angle_rad", "latch_angle_rad", "success"};
+  // The tank's ports (--tank-ports arm:7,gripper:2): the arm's actuators come first in door.xml.
+  task.joint_groups = {{"arm", {kArmJoints.begin(), kArmJoints.end()}},
+                       {"gripper", {kFingerJoints.begin(), kFingerJoints.end()}}};
   return task;
 }
 

@@ -22,6 +22,7 @@ sim::TaskSpec pendulum_task() {
   task.control_dt_s = 0.02;  // 50 Hz
   task.max_episode_steps = 500;
   task.metric_names = {"position_error"};
+  task.joint_groups = {{"hinge", {"hinge"}}};  // one port over the one joint (--tank-ports hinge:1)
   return task;
 }
 

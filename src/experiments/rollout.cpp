@@ -48,6 +48,7 @@ class EpisodeBooks {
  public:
   EpisodeBooks(int episode, std::uint64_t seed, std::size_t metric_count, const core::StepInfo& reset_info) {
     record_.episode = episode;
+    record_.port_energy_spent_j.assign(reset_info.tank_port_spent_j.begin(), reset_info.tank_port_spent_j.end());
     record_.seed = seed;
     record_.tank_final_j = reset_info.tank_level_j;
     record_.max_passivity_residual_j = -std::numeric_limits<double>::infinity();
@@ -59,6 +60,7 @@ class EpisodeBooks {
     const core::StepInfo& info = step.info;
     record_.return_sum += step.reward;
     record_.energy_spent_j = info.energy_spent_j;
+    std::copy(info.tank_port_spent_j.begin(), info.tank_port_spent_j.end(), record_.port_energy_spent_j.begin());
     record_.tank_final_j = info.tank_level_j;
     if (info.tank_depleted && !record_.depleted) {
       record_.depleted = true;
@@ -108,6 +110,7 @@ RolloutResult run_rollout(core::Env& env, core::Policy& policy, const RolloutOpt
   assert(spec.max_episode_steps > 0);
   RolloutResult result;
   result.metric_names = spec.metric_names;
+  result.tank_port_names = spec.tank_port_names;
   std::vector<double> action(spec.action_size);
   for (int episode = 0; episode < options.episodes; ++episode) {
     const std::uint64_t seed = episode_seed(options.seed, episode);
@@ -149,6 +152,8 @@ RolloutSummary summarize(const RolloutResult& result) {
   summary.min_return = std::numeric_limits<double>::infinity();
   summary.max_passivity_residual_j = -std::numeric_limits<double>::infinity();
   summary.metric_means.assign(result.metric_names.size(), 0.0);
+  summary.port_max_energy_spent_j.assign(result.tank_port_names.size(), 0.0);
+  summary.port_mean_energy_spent_j.assign(result.tank_port_names.size(), 0.0);
   for (const EpisodeRecord& e : episodes) {
     summary.mean_return += e.return_sum / summary.episodes;
     summary.max_return = std::max(summary.max_return, e.return_sum);
@@ -156,6 +161,10 @@ RolloutSummary summarize(const RolloutResult& result) {
     summary.mean_steps += static_cast<double>(e.steps) / summary.episodes;
     summary.task_energy_j = std::max(summary.task_energy_j, e.energy_spent_j);
     summary.mean_energy_spent_j += e.energy_spent_j / summary.episodes;
+    for (std::size_t p = 0; p < summary.port_mean_energy_spent_j.size(); ++p) {
+      summary.port_max_energy_spent_j[p] = std::max(summary.port_max_energy_spent_j[p], e.port_energy_spent_j[p]);
+      summary.port_mean_energy_spent_j[p] += e.port_energy_spent_j[p] / summary.episodes;
+    }
     summary.depletions += e.depleted;
     summary.terminations += e.terminated;
     summary.truncations += e.truncated;

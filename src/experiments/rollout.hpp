@@ -27,6 +27,7 @@ struct EpisodeRecord {
   int steps = 0;
   double return_sum = 0.0;      // undiscounted return
   double energy_spent_j = 0.0;  // ê_N
+  std::vector<double> port_energy_spent_j;  // ê_N of each tank port (RolloutResult::tank_port_names)
   double tank_final_j = 0.0;    // e_N
   bool depleted = false;        // the tank was depleted at some step
   int depletion_step = -1;      // first step after which the tank was depleted, −1 if never
@@ -85,6 +86,7 @@ struct RolloutOptions {
 
 struct RolloutResult {
   std::vector<std::string> metric_names;
+  std::vector<std::string> tank_port_names;  // EnvSpec::tank_port_names: empty for the paper's single tank
   std::vector<EpisodeRecord> episodes;
 };
 
@@ -101,6 +103,8 @@ struct RolloutSummary {
   double mean_steps = 0.0;
   double task_energy_j = 0.0;  // e* estimate: max energy_spent over the episodes
   double mean_energy_spent_j = 0.0;
+  std::vector<double> port_max_energy_spent_j;   // per tank port: max over the episodes of its ê_N
+  std::vector<double> port_mean_energy_spent_j;  // per tank port: mean ê_N
   int depletions = 0;
   int terminations = 0;
   int truncations = 0;

@@ -1,6 +1,7 @@
 #include "sim/mujoco_env.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cassert>
@@ -51,13 +52,14 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
                      const TransducerFactory& make_transducer)
     : model_(std::move(model)),
       gate_enabled_(options.gate_enabled),
-      tank_(options.tank),
+      tank_(options.tank, options.tank_ports),
       monitor_(options.passivity_tolerance_j) {
   assert(model_ != nullptr);
   // The passivity check needs MuJoCo's own E = potential + kinetic energy, whatever the MJCF says.
   model_->opt.enableflags |= mjENBL_ENERGY;
   data_ = make_data(*model_);
   collect_accounted_joints();
+  if (!options.tank_ports.empty()) check_tank_ports(options.tank_ports, task);
   transducer_ = make_transducer(*model_);
   assert(transducer_ != nullptr);
 
@@ -72,6 +74,8 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
   spec_.max_episode_steps = task.max_episode_steps;
   spec_.joint_count = accounted_dofs_.size();
   spec_.metric_names = std::move(task.metric_names);
+  for (std::size_t i = 0; i < tank_.port_count(); ++i) spec_.tank_port_names.push_back(tank_.port(i).name);
+  port_spent_j_.resize(tank_.port_count());
 
   const std::size_t joints = accounted_dofs_.size();
   wrenched_bodies_.reserve(model_->nbody);
@@ -79,9 +83,10 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
   body_com_start_.resize(3 * model_->nbody);
   body_quat_start_.resize(4 * model_->nbody);
   displacement_.resize(model_->nv);
-  for (auto* buffer : {&substep_dq_, &substep_tau_, &gate_tau_, &gate_qdot_, &tau_sum_, &tau_mean_, &q_, &qdot_})
+  for (auto* buffer : {&substep_dq_, &substep_tau_, &gate_tau_, &gate_qdot_, &gate_factor_, &tau_sum_, &tau_mean_,
+                       &q_, &qdot_})
     buffer->resize(joints);
-  shaped_gate_ = gate_enabled_ && (options.tank.smooth_band_j > 0.0 || options.tank.power_limit_w.has_value());
+  shaped_gate_ = gate_enabled_ && (options.tank.smooth_band_j > 0.0 || tank_.has_power_limit());
   if (shaped_gate_) check_shaped_gate_actuators();
   observation_.resize(spec_.observation_size);
   metrics_.resize(spec_.metric_names.size());
@@ -117,6 +122,65 @@ void MujocoEnv::collect_accounted_joints() {
       accounted_dofs_.push_back(dof);
       accounted_qpos_.push_back(model_->jnt_qposadr[joint]);
     }
+  }
+}
+
+// The ports must be the task's joint groups, each once, in the task's order, with its joint count: a port
+// is then exactly a slice of the accounted joints (the tank's torque vector), and a typo or a stale count
+// is one line naming it rather than energy booked to the wrong joints.
+void MujocoEnv::check_tank_ports(const std::vector<tank::TankPort>& ports, const TaskSpec& task) const {
+  const std::string& env = task.name;
+  const std::vector<JointGroup>& groups = task.joint_groups;
+  auto listing = [&] {
+    std::string text;
+    for (const JointGroup& group : groups) {
+      text += fmt::format("{}{}:{}", text.empty() ? "" : ",", group.name, group.joints.size());
+    }
+    return text;
+  };
+  if (groups.empty()) {
+    throw UserError(fmt::format("tank ports {}: environment '{}' has no joint groups to give a port",
+                                tank::to_string(ports), env));
+  }
+  // The task's own declaration, checked against its model: each group a consecutive slice of the accounted
+  // joints, in order (a custom --model file may have other joints).
+  std::size_t next = 0;
+  for (const JointGroup& group : groups) {
+    for (const std::string& joint_name : group.joints) {
+      const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, joint_name.c_str());
+      const int dof = joint >= 0 ? model_->jnt_dofadr[joint] : -1;
+      if (next >= accounted_dofs_.size() || accounted_dofs_[next] != dof) {
+        throw UserError(fmt::format("tank ports: joint group '{}' of environment '{}' names joint '{}', which is "
+                                    "not actuated joint {} of its model",
+                                    group.name, env, joint_name, next));
+      }
+      ++next;
+    }
+  }
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    const tank::TankPort& port = ports[i];
+    const auto named = std::find_if(groups.begin(), groups.end(), [&](const JointGroup& g) { return g.name == port.name; });
+    if (named == groups.end()) {
+      throw UserError(fmt::format("tank port '{}': environment '{}' has no joint group of that name (its ports: {})",
+                                  port.name, env, listing()));
+    }
+    if (i >= groups.size() || groups[i].name != port.name) {
+      throw UserError(fmt::format("tank port '{}' is out of order: environment '{}' takes its ports in the order {}",
+                                  port.name, env, listing()));
+    }
+    if (port.dofs != named->joints.size()) {
+      throw UserError(fmt::format("tank port '{}:{}': group '{}' of environment '{}' has {} joints ({})", port.name,
+                                  port.dofs, port.name, env, named->joints.size(), fmt::join(named->joints, ", ")));
+    }
+  }
+  if (ports.size() < groups.size()) {
+    throw UserError(fmt::format("tank ports {} leave group '{}' of environment '{}' unaccounted: list every group, "
+                                "in order ({})",
+                                tank::to_string(ports), groups[ports.size()].name, env, listing()));
+  }
+  if (next != accounted_dofs_.size()) {
+    throw UserError(fmt::format("tank ports: the joint groups of environment '{}' cover {} of its {} actuated joints",
+                                env, next, accounted_dofs_.size()));
   }
 }
 
@@ -237,8 +301,10 @@ void MujocoEnv::gate_controls(std::span<double> ctrl) {
     gate_tau_[actuator_joint_[a]] += model_->actuator_gear[6 * a] * force;
   }
   for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) gate_qdot_[i] = data_->qvel[accounted_dofs_[i]];
-  const double factor = tank_.gate_factor(gate_tau_, gate_qdot_);
-  for (double& control : ctrl) control *= factor;
+  // One factor per joint (a ported tank's ports may be limited differently); each control is scaled by the
+  // factor of the joint it drives.
+  tank_.gate_factors(gate_tau_, gate_qdot_, gate_factor_);
+  for (int a = 0; a < model_->nu; ++a) ctrl[a] *= gate_factor_[actuator_joint_[a]];
 }
 
 void MujocoEnv::save_substep_start() {
@@ -325,6 +391,8 @@ core::StepInfo MujocoEnv::make_info(double delta_e_j, double port_work_j, double
   info.delta_e_j = delta_e_j;
   info.tank_level_j = tank_.level();
   info.energy_spent_j = tank_.spent();
+  for (std::size_t i = 0; i < port_spent_j_.size(); ++i) port_spent_j_[i] = tank_.port_spent(i);
+  info.tank_port_spent_j = port_spent_j_;
   info.tank_depleted = tank_.depleted();
   info.mech_energy_j = mechanical_energy_j();
   info.port_work_j = port_work_j;

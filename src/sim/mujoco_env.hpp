@@ -13,7 +13,9 @@
 //     exact books, so r_k does not carry the rounding of a level near a large e0
 //
 // The tank lives here, so ê is measured even without gating (--tank off, the way e* is estimated); it is
-// reset to e0 at every reset(). A task (envs/pendulum.cpp, envs/door.cpp) only says what is special to it:
+// reset to e0 at every reset(). It is the paper's single tank, or a tank of named ports when
+// PhysicsOptions::tank_ports names the task's joint groups (TaskSpec::joint_groups: the Door's arm and
+// gripper): each port books its slice of the joints, all share one level, and StepInfo reports each port's ê. A task (envs/pendulum.cpp, envs/door.cpp) only says what is special to it:
 // its spec, reset distribution, observation, reward, metrics and termination.
 //
 // Actuator requirements (checked at construction, UserError otherwise): every actuator drives one hinge or
@@ -34,10 +36,17 @@
 #include "core/env.hpp"
 #include "sim/model.hpp"
 #include "sim/transducer.hpp"
-#include "tank/energy_tank.hpp"
+#include "tank/configured_tank.hpp"
 #include "tank/passivity_monitor.hpp"
 
 namespace etank::sim {
+
+// A named set of the task's actuated joints (by MJCF joint name) that a tank port may account alone, e.g.
+// the Door's arm and gripper. A task's groups are consecutive slices of its accounted joints, in order.
+struct JointGroup {
+  std::string name;
+  std::vector<std::string> joints;
+};
 
 // What a task says about itself; the base adds physics_dt_s, action_size and joint_count.
 struct TaskSpec {
@@ -48,10 +57,14 @@ struct TaskSpec {
   double control_dt_s = 0.02;  // must be a whole number of physics timesteps
   int max_episode_steps = 0;
   std::vector<std::string> metric_names;
+  std::vector<JointGroup> joint_groups;  // what tank ports may name; a task without groups takes no ports
 };
 
 struct PhysicsOptions {
   tank::TankConfig tank;
+  // Named ports of the tank (empty: the paper's single tank): each must name the task's joint groups, all of
+  // them, in the task's order, with the group's joint count as its dofs (UserError otherwise).
+  std::vector<tank::TankPort> tank_ports;
   bool gate_enabled = false;            // eq:tanksCheck on (inference, extended_*) or off (e* estimation)
   double passivity_tolerance_j = 1e-6;  // a step with r_k above this counts as a violation
 };
@@ -73,7 +86,7 @@ class MujocoEnv : public core::Env {
 
   const mjModel& model() const { return *model_; }
   const mjData& data() const { return *data_; }
-  const tank::EnergyTank& energy_tank() const { return tank_; }
+  const tank::ConfiguredTank& energy_tank() const { return tank_; }
   const tank::PassivityMonitor& passivity_monitor() const { return monitor_; }
   bool gate_enabled() const { return gate_enabled_; }
   std::span<const int> accounted_dofs() const { return accounted_dofs_; }
@@ -95,6 +108,7 @@ class MujocoEnv : public core::Env {
 
  private:
   void collect_accounted_joints();
+  void check_tank_ports(const std::vector<tank::TankPort>& ports, const TaskSpec& task) const;
   void read_applied_torque();
   void check_action(std::span<const double> action) const;
   void run_substep(std::span<const double> action);
@@ -112,7 +126,7 @@ class MujocoEnv : public core::Env {
   core::EnvSpec spec_;
   int substeps_ = 1;
   bool gate_enabled_;
-  tank::EnergyTank tank_;
+  tank::ConfiguredTank tank_;  // the plain tank, or one of named ports (one seam: tank/configured_tank.hpp)
   tank::PassivityMonitor monitor_;
   std::mt19937_64 rng_{0};
 
@@ -132,6 +146,8 @@ class MujocoEnv : public core::Env {
   std::vector<double> substep_tau_;      // accounted joints [N·m or N]
   std::vector<double> gate_tau_;         // accounted joints: torque the controls would apply, before the gate
   std::vector<double> gate_qdot_;        // accounted joints: velocity at the substep's start
+  std::vector<double> gate_factor_;      // accounted joints: the tank's factor for each joint's torque
+  std::vector<double> port_spent_j_;     // the tank's ports: ê of each
   std::vector<double> tau_sum_;
   std::vector<double> tau_mean_;
   std::vector<double> q_;

@@ -23,6 +23,16 @@ tank::TankConfig validated(const tank::TankConfig& config) {
   return config;
 }
 
+std::vector<tank::TankPort> validated(const std::vector<tank::TankPort>& ports) {
+  if (ports.empty()) return ports;
+  try {
+    tank::validate_ports(ports);
+  } catch (const std::invalid_argument& error) {
+    throw UserError(error.what());
+  }
+  return ports;
+}
+
 }  // namespace
 
 std::vector<std::string> known_env_names() { return envs::task_names(); }
@@ -30,6 +40,7 @@ std::vector<std::string> known_env_names() { return envs::task_names(); }
 std::unique_ptr<core::Env> make_env(const EnvConfig& config) {
   sim::PhysicsOptions physics;
   physics.tank = validated(config.tank);
+  physics.tank_ports = validated(config.tank_ports);
   physics.gate_enabled = tank::gates_torque(config.tank_mode);
   physics.passivity_tolerance_j = config.passivity_tolerance_j;
 
@@ -64,6 +75,7 @@ EnvConfig env_config_of(const config::TrainConfig& c, int max_episode_steps) {
   e.tank.smooth_profile = c.tank.smooth_profile;
   e.tank.power_limit_w = c.tank.power_limit_w;
   e.tank.refill_stop_j = c.tank.refill_stop_j;
+  e.tank_ports = c.tank.ports;
   e.passivity_tolerance_j = c.env.passivity_tolerance_j;
   e.max_episode_steps = max_episode_steps;
   try {

@@ -14,6 +14,7 @@
 #include "config/train_config.hpp"
 #include "core/env.hpp"
 #include "tank/energy_tank.hpp"
+#include "tank/tank_ports.hpp"
 #include "tank/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
@@ -23,6 +24,7 @@ namespace etank::stack {
 struct EnvConfig {
   std::string name = "pendulum";
   tank::TankConfig tank;
+  std::vector<tank::TankPort> tank_ports;  // named ports of the tank (empty: the paper's single tank)
   tank::TankMode tank_mode = tank::TankMode::off;
   std::optional<wrappers::ForceFieldConfig> force_field;
   std::optional<wrappers::PeriodicForce> periodic_force;
@@ -32,8 +34,9 @@ struct EnvConfig {
   std::optional<std::filesystem::path> model_file;
 };
 
-// Throws UserError for an unknown name (listing the known ones), a bad tank config, a missing or malformed
-// model, an unknown force-field body, or Extended Termination with negative rewards.
+// Throws UserError for an unknown name (listing the known ones), a bad tank config, tank ports that are not the
+// task's joint groups, a missing or malformed model, an unknown force-field body, or Extended Termination with
+// negative rewards.
 std::unique_ptr<core::Env> make_env(const EnvConfig& config);
 
 std::vector<std::string> known_env_names();

@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "../cli/cli_runner.hpp"
 #include "io/csv.hpp"
+#include "io/error.hpp"
 
 namespace etank {
 namespace {
@@ -78,6 +80,40 @@ TEST_F(ReproduceDoorCli, RefusesAnExistingResultsDirectory) {
   const auto result = run_etank("reproduce door --episodes 1 --out " + out("used"));
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_TRUE(fs::exists(root_ / "used" / "keep.txt"));
+}
+
+// `--tank-ports` on the Door: one energy_spent_<port> column per port in both CSVs, the ports' totals in
+// summary.json and the flag among its arguments; without the flag none of them appears.
+TEST_F(ReproduceDoorCli, EvaluateWithTankPortsLogsEachPortsEnergy) {
+  const std::string base = "evaluate --env door --policy scripted:door --episodes 1 --tank inference --log-steps ";
+  const auto result = run_etank(base + "--tank-ports arm:7@40,gripper:2 --out " + out("ports"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const io::CsvTable episodes = io::read_csv((root_ / "ports" / "episodes.csv").string());
+  const io::CsvTable steps = io::read_csv((root_ / "ports" / "steps.csv").string());
+  ASSERT_EQ(episodes.rows.size(), 1u);
+  ASSERT_EQ(steps.rows.size(), 500u);
+  const std::pair<const char*, std::size_t> columns[] = {{"energy_spent_arm", 1}, {"energy_spent_gripper", 2}};
+  for (const auto& [port, after_total] : columns) {
+    EXPECT_EQ(episodes.column(port), episodes.column("energy_spent") + after_total) << port;
+    EXPECT_EQ(steps.column(port), steps.column("energy_spent") + after_total) << port;
+    // The episode's ê_N of the port is its value after the last step.
+    EXPECT_EQ(episodes.rows[0][episodes.column(port)], steps.rows.back()[steps.column(port)]) << port;
+  }
+  const double arm_j = std::stod(episodes.rows[0][episodes.column("energy_spent_arm")]);
+  EXPECT_GT(arm_j, 1.0);
+  std::ifstream json_file(root_ / "ports" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  EXPECT_EQ(summary.at("arguments").at("tank_ports"), "arm:7@40,gripper:2");
+  EXPECT_DOUBLE_EQ(double(summary.at("tank_ports").at("arm").at("mean_energy_spent_j")), arm_j);
+  EXPECT_DOUBLE_EQ(double(summary.at("tank_ports").at("arm").at("max_energy_spent_j")), arm_j);
+  EXPECT_TRUE(summary.at("tank_ports").contains("gripper"));
+
+  const auto plain = run_etank("evaluate --env door --policy scripted:door --episodes 1 --out " + out("plain"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const io::CsvTable plain_episodes = io::read_csv((root_ / "plain" / "episodes.csv").string());
+  EXPECT_THROW(plain_episodes.column("energy_spent_arm"), UserError);
+  std::ifstream plain_json(root_ / "plain" / "summary.json");
+  EXPECT_FALSE(nlohmann::json::parse(plain_json).contains("tank_ports"));
 }
 
 }  // namespace

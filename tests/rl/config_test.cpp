@@ -152,6 +152,28 @@ TEST(ConfigTest, TheEnvironmentIsPartOfTheRunConfig) {
   EXPECT_NE(error_of({"tank.max_energy_j=5"}).find("tank.max_energy_j"), std::string::npos);
 }
 
+TEST(ConfigTest, TankPortsReadAsAListOrTheFlagsTextAndReadBack) {
+  const TrainConfig listed = load_train_config(
+      kDoor, {"tank.ports=[{name: arm, dofs: 7, power_limit_w: 50}, {name: gripper, dofs: 2}]"});
+  const std::vector<tank::TankPort> expected = {{"arm", 7, 50.0}, {"gripper", 2, std::nullopt}};
+  EXPECT_EQ(listed.tank.ports, expected);
+  EXPECT_EQ(load_train_config(kDoor, {"tank.ports=arm:7@50,gripper:2"}).tank.ports, expected);
+  const std::string yaml = to_yaml(listed);
+  EXPECT_NE(yaml.find("ports: [{name: \"arm\", dofs: 7, power_limit_w: 50}, {name: \"gripper\", dofs: 2}]"),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(parse_train_config(yaml, "resolved").tank.ports, expected);
+  EXPECT_TRUE(load_train_config(kDoor).tank.ports.empty()) << "the presets keep the paper's single tank";
+  EXPECT_NE(error_of({"tank.ports=[{name: arm, dofs: 0}]"}).find("tank.ports"), std::string::npos);
+  EXPECT_NE(error_of({"tank.ports=[{name: arm, dofs: 1}, {name: arm, dofs: 1}]"}).find("'arm' is named twice"),
+            std::string::npos);
+  EXPECT_NE(error_of({"tank.ports=[{name: arm}]"}).find("tank.ports[0]: needs dofs"), std::string::npos);
+  EXPECT_NE(error_of({"tank.ports=[{name: arm, dofs: 1, power_limit_w: fast}]"}).find("tank.ports[0].power_limit_w"),
+            std::string::npos);
+  EXPECT_NE(error_of({"tank.ports=arm"}).find("tank.ports: tank port 'arm' must look like"), std::string::npos);
+  EXPECT_NE(error_of({"tank.ports={arm: 7}"}).find("tank.ports: expected a list of ports"), std::string::npos);
+}
+
 TEST(ConfigTest, AnInfiniteObservationClipReadsBack) {
   const TrainConfig c = load_train_config(kPendulum, {"normalization.observation_clip=.inf"});
   EXPECT_TRUE(std::isinf(c.normalization.observation_clip));

@@ -5,6 +5,8 @@
 #include "../support/allocation_counter.hpp"
 
 
+#include <vector>
+
 #include "stack/registry.hpp"
 #include "wrappers/force_field.hpp"
 
@@ -28,6 +30,26 @@ TEST(StepAllocation, ResetAndStepAllocateNothing) {
   }
   EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
   EXPECT_TRUE(depleted);
+}
+
+// The Door with the arm and gripper as tank ports, each port limited and the level in a cosine band: the
+// ported tank's gate factors per joint and its per-port books allocate nothing either.
+TEST(StepAllocation, ADoorStepWithTankPortsAllocatesNothing) {
+  stack::EnvConfig config;
+  config.name = "door";
+  config.tank_mode = tank::TankMode::inference;
+  config.tank.initial_energy_j = 3.0;
+  config.tank.smooth_band_j = 2.0;
+  config.tank_ports = {{"arm", 7, 5.0}, {"gripper", 2, 1.0}};
+  auto env = stack::make_env(config);
+  std::vector<double> action(env->spec().action_size, 0.8);
+  env->reset(0);
+  const long before = testing_support::allocations_so_far();
+  double arm_spent_j = 0.0;
+  for (int k = 0; k < 200; ++k) arm_spent_j = env->step(action).info.tank_port_spent_j[0];
+  env->reset(1);
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
+  EXPECT_GT(arm_spent_j, 0.0);
 }
 
 }  // namespace
