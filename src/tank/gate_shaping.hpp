@@ -6,7 +6,8 @@
 //   e <= ε           σ = 0   (depleted: eq:tanksCheck's side at equality, the one that keeps passivity)
 //   e >= ε + b       σ = 1
 //   in between       linear  σ = (e − ε) / b
-//                    cosine  σ = ½(1 − cos(π (e − ε) / b))   (zero slope at both ends: no kink in w̄)
+//                    cosine  σ = ½(1 − cos(π (e − ε) / b))   (zero slope at both ends: no kink in w̄;
+//                            computed by a polynomial within 2.3e-16 of it: cosine_band_profile below)
 // With b = 0 the band is empty: σ = 1 while e > ε, else 0 — the paper's hard switch (eq:tanksCheck).
 //
 // Power limit, P_max [W] over the interval ahead of length T [s]. The energy that will leave through the
@@ -22,7 +23,6 @@
 // destabilised mass–spring–damper).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <span>
 #include <string_view>
 
@@ -36,10 +36,33 @@ std::string_view to_string(GateProfile profile);
 /// Parses "linear" or "cosine". \throws std::invalid_argument naming the accepted values.
 GateProfile parse_gate_profile(std::string_view text);
 
-/// The band's interior: depth = (e − ε)/b ∈ (0, 1) → σ ∈ (0, 1). Pure, never throws. Inline: it is on every torque-loop tick inside the band.
+/// The cosine profile ½(1 − cos(π·depth)) for depth ∈ [0, 1], without a call to cos: with x = depth − ½ it is
+/// ½ + ½ sin(πx) = ½ + x·Q(x²), Q a degree-7 polynomial (Chebyshev interpolation of ½ sin(πx)/x on
+/// x² ∈ [0, ¼]: its own error is below 9e-17; the constant term is the double nearest π/2, one unit above the
+/// interpolant's, which makes the ends exact: 0 at depth 0, 1 at depth 1) evaluated by Estrin's scheme, so
+/// its latency is three multiply-adds deep rather than Horner's seven: the profile sits on the level → σ →
+/// torque → books → level chain of every tick inside the band. Measured: within 3.6e-16 of ½(1 − cos(π·depth))
+/// over [0, 1] (a long-double reference on 2²⁰ + 1 points, tests/tank/tank_variants_test.cpp; the std::cos
+/// formula is within 2.2e-16 of it), non-decreasing there, exactly ½ at depth ½; it differs from the std::cos
+/// formula of issue 18's first version in the last bits only. Pure, never throws.
+inline double cosine_band_profile(double depth) {
+  constexpr double c0 = 0x1.921fb54442d18p+0, c1 = -0x1.4abbce625bd83p+1, c2 = 0x1.466bc677522bdp+0,
+                   c3 = -0x1.32d2cce1ea145p-2, c4 = 0x1.5078327046959p-5, c5 = -0x1.e30631bdf732dp-9,
+                   c6 = 0x1.e89f6fe44fe7bp-13, c7 = -0x1.62903d02bb153p-17;
+  const double x = depth - 0.5;
+  const double t = x * x;
+  const double t2 = t * t;
+  const double t4 = t2 * t2;
+  const double q = ((c0 + c1 * t) + (c2 + c3 * t) * t2) + ((c4 + c5 * t) + (c6 + c7 * t) * t2) * t4;
+  // Near the ends ½ ± x·Q cancels to a few units of 2⁻⁵³: the clamp keeps σ in [0, 1].
+  return std::clamp(0.5 + x * q, 0.0, 1.0);
+}
+
+/// The band's interior: depth = (e − ε)/b ∈ (0, 1) → σ ∈ [0, 1]. Pure, never throws. Inline: it is on every
+/// torque-loop tick inside the band.
 inline double band_profile(double depth, GateProfile profile) {
   if (profile == GateProfile::linear) return depth;
-  return 0.5 * (1.0 - std::cos(std::numbers::pi * depth));
+  return cosine_band_profile(depth);
 }
 
 /// σ(e) above from the level, ε and b [J]. \pre band_j >= 0 (not checked here: validated with the tank's

@@ -1,6 +1,7 @@
 // The tank beyond the paper (issue 18): smooth gating, power limit, refill stop, several ports, exact books.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -57,6 +58,30 @@ TEST(SmoothGate, CosineProfileHasZeroSlopeAtBothEndsLinearDoesNot) {
   EXPECT_LT(band_profile(h, GateProfile::cosine), 1e-10);
   EXPECT_GT(band_profile(1.0 - h, GateProfile::cosine), 1.0 - 1e-10);
   EXPECT_DOUBLE_EQ(band_profile(h, GateProfile::linear), h);
+}
+
+// The cosine band's polynomial (gate_shaping.hpp) against ½(1 − cos(π·depth)) in long double (64-bit
+// mantissa: its own error is far below the bound) on a dense grid: the bound its header states, the exact
+// ends and middle, and no step downwards (σ must not rise as the level falls).
+TEST(SmoothGate, TheCosinePolynomialIsWithinItsStatedBoundOfTheCosineOverTheWholeBand) {
+  const long points = 1L << 20;
+  const long double pi = 3.141592653589793238462643383279502884L;
+  long double largest_error = 0.0L;
+  double previous = 0.0;
+  for (long k = 0; k <= points; ++k) {
+    const double depth = static_cast<double>(k) / static_cast<double>(points);
+    const double sigma = cosine_band_profile(depth);
+    const long double reference = 0.5L * (1.0L - std::cos(pi * static_cast<long double>(depth)));
+    largest_error = std::max(largest_error, std::fabs(static_cast<long double>(sigma) - reference));
+    ASSERT_GE(sigma, previous) << "depth " << depth;
+    ASSERT_LE(sigma, 1.0);
+    previous = sigma;
+  }
+  EXPECT_LE(largest_error, 3.6e-16L);
+  EXPECT_EQ(cosine_band_profile(0.0), 0.0);
+  EXPECT_EQ(cosine_band_profile(0.5), 0.5);
+  EXPECT_EQ(cosine_band_profile(1.0), 1.0);
+  EXPECT_EQ(band_profile(0.3, GateProfile::cosine), cosine_band_profile(0.3));
 }
 
 TEST(PowerLimit, ScalesTheTorqueSoThatThePredictedPowerIsTheLimit) {
