@@ -171,9 +171,10 @@ double EnergyTank::update(std::span<const double> w, std::span<const double> q_b
 
 double EnergyTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
   require_same_size(w.size(), displacement.size(), "displacement");
-  // From the first product rather than from 0.0: one addition fewer on the tick's chain; the sum differs only
-  // when it is an all-(−0) sum (−0.0 instead of +0.0), which books the same 0 J.
-  const double work_j = dot_in_order(w, displacement);
+  // Summed from 0.0 in a plain loop: dot_in_order (one addition fewer) measured 10 ns slower per hard-gate
+  // tick here (24–25 vs 13–17 ns, tank_bench), so the paper's path keeps this form.
+  double work_j = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * displacement[i];
   if (!std::isfinite(work_j)) {
     require_finite(w, "torque");
     require_finite(displacement, "displacement");
