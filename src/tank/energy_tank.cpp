@@ -171,6 +171,8 @@ double EnergyTank::update(std::span<const double> w, std::span<const double> q_b
 
 double EnergyTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
   require_same_size(w.size(), displacement.size(), "displacement");
+  // Summed from 0.0 in a plain loop: dot_in_order (one addition fewer) measured 10 ns slower per hard-gate
+  // tick here (24–25 vs 13–17 ns, tank_bench), so the paper's path keeps this form.
   double work_j = 0.0;
   for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * displacement[i];
   if (!std::isfinite(work_j)) {
