@@ -17,6 +17,7 @@
 #include "config/train_config.hpp"
 #include "rl/agent.hpp"
 #include "rl/fused_sac.hpp"
+#include "rl/learner_speed.hpp"
 #include "rl/replay_buffer.hpp"
 #include "rl/sac_reference.hpp"
 #include "runtime/blas.hpp"
@@ -28,20 +29,14 @@ namespace {
 
 using namespace etank;
 
-config::TrainConfig pendulum_config() {
-  config::TrainConfig c;  // defaults: batch 256, [256, 256], gSDE
-  c.sac.batch_size = 256;
-  c.sac.hidden_layers = {256, 256};
-  return c;
+// The sizes and batch are rl/learner_speed's defaults, the ones `etank bench learner` measures.
+const rl::LearnerSpeedOptions kPendulum{};
+
+config::TrainConfig pendulum_config(config::LearnerKind learner = config::LearnerKind::autograd) {
+  return rl::speed_config(kPendulum, learner);
 }
 
-void fill_batch(rl::SacBatch& batch) {
-  auto generator = at::make_generator<at::CPUGeneratorImpl>(3);
-  batch.observations.normal_(0.0, 1.0, generator);
-  batch.actions.uniform_(-1.0, 1.0, generator);
-  batch.rewards.uniform_(0.0, 1.0, generator);
-  batch.continues.fill_(1.0f);
-}
+void fill_batch(rl::SacBatch& batch) { rl::fill_random_batch(batch, 3); }
 
 rl::SacSettings pendulum_settings() { return rl::sac_settings(pendulum_config(), 3, 1); }
 
@@ -87,8 +82,8 @@ void ReferenceUpdate(benchmark::State& state) {
 BENCHMARK(ReferenceUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void ActorLatency(benchmark::State& state) {
-  config::TrainConfig config = pendulum_config();
-  config.sac.learner = state.range(0) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused;
+  const config::TrainConfig config =
+      pendulum_config(state.range(0) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused);
   rl::SacAgent agent(config, 3, 1, 0);
   std::mt19937_64 rng(1);
   agent.reset_exploration(rng);
@@ -101,37 +96,13 @@ void ActorLatency(benchmark::State& state) {
 BENCHMARK(ActorLatency)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 #ifdef ETANK_BENCH_WITH_SIM
+// The training loop's step as `etank bench learner` times it (rl::TrainingStepper), 512 collected steps first.
 void run_steps(benchmark::State& state, bool with_update) {
   runtime::set_blas_threads(static_cast<int>(state.range(0)));
-  config::TrainConfig config = pendulum_config();
-  config.sac.learner = state.range(1) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused;
   auto env = stack::make_env(stack::EnvConfig{});
-  rl::SacAgent agent(config, 3, 1, 0);
-  rl::ReplayBuffer buffer(100000, 3, 1);
-  std::mt19937_64 rng(2);
-  std::vector<double> observation(3), next(3), action(1);
-  auto reset = env->reset(0);
-  observation.assign(reset.observation.begin(), reset.observation.end());
-  agent.reset_exploration(rng);
-  const rl::BatchView view = agent.learner().batch();
-  for (int i = 0; i < 512; ++i) buffer.add({observation, action, 0.5, observation, false, false});
-  for (auto _ : state) {
-    agent.act(observation, action, false, rng);
-    const auto result = env->step(action);
-    next.assign(result.observation.begin(), result.observation.end());
-    buffer.add({observation, action, result.reward, next, result.terminated, result.truncated});
-    agent.observations().update(next);
-    observation.swap(next);
-    if (result.terminated || result.truncated) {
-      reset = env->reset();
-      observation.assign(reset.observation.begin(), reset.observation.end());
-      agent.reset_exploration(rng);
-    }
-    if (with_update) {
-      buffer.sample(rng, view, agent.observations(), agent.rewards());
-      benchmark::DoNotOptimize(agent.learner().update(1e-4, 1e-4));
-    }
-  }
+  rl::TrainingStepper stepper(
+      pendulum_config(state.range(1) == 0 ? config::LearnerKind::autograd : config::LearnerKind::fused), *env, 0, 512);
+  for (auto _ : state) stepper.step(with_update);
   state.counters["env_steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 void CollectionStep(benchmark::State& state) { run_steps(state, false); }

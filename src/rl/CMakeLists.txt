@@ -22,7 +22,8 @@ add_library(etank_rl
   sac_policy.cpp
   trainer.cpp
   run_files.cpp
-  divergence_guard.cpp)
+  divergence_guard.cpp
+  learner_speed.cpp)
 target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_core etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
 
 # <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,
