@@ -52,15 +52,17 @@ void FlatAdam::step(torch::Tensor& parameters, const torch::Tensor& gradients, d
   steps_ += 1;
   const double bias_correction1 = 1.0 - std::pow(kBeta1, static_cast<double>(steps_));
   const double bias_correction2 = 1.0 - std::pow(kBeta2, static_cast<double>(steps_));
-  m_.mul_(kBeta1).add_(gradients, 1.0 - kBeta1);
-  v_.mul_(kBeta2).addcmul_(gradients, gradients, 1.0 - kBeta2);
+  // The multiplier of add_, addcmul_ and addcdiv_ (their `alpha`/`value`) is passed as a Scalar to the kernel
+  // itself, not wrapped in a tensor: those stay as torch's Adam writes them.
+  m_.mul_(beta1_()).add_(gradients, 1.0 - kBeta1);
+  v_.mul_(beta2_()).addcmul_(gradients, gradients, 1.0 - kBeta2);
   at::sqrt_out(denominator_, v_);
-  denominator_.div_(std::sqrt(bias_correction2)).add_(kEpsilon);
+  denominator_.div_(bias_correction2_root_.set(std::sqrt(bias_correction2))).add_(epsilon_());
   parameters.addcdiv_(m_, denominator_, -learning_rate / bias_correction1);
 }
 
-void soft_update(torch::Tensor& target, const torch::Tensor& online, double tau) {
-  target.mul_(1.0 - tau).add_(online, tau);
+void SoftUpdate::operator()(torch::Tensor& target, const torch::Tensor& online) const {
+  target.mul_(keep_()).add_(online, tau_);
 }
 
 }  // namespace etank::rl

@@ -44,9 +44,27 @@ class FlatParameters {
   torch::Tensor values_;
 };
 
+// A scalar operand of an in-place ATen operation as a preallocated 0-dim float32 tensor. Tensor::mul_(Scalar),
+// div_(Scalar) and add_(Scalar) wrap their double in a new 0-dim double tensor at every call and TensorIterator
+// then copies it to float32: eight heap allocations per operation (measured, tests/rl/fused_allocation_test).
+// With a float32 tensor operand the kernel and its arithmetic are the same (float32 ⊙ the value rounded to
+// float32), without the allocations.
+class ScalarOperand {
+ public:
+  explicit ScalarOperand(double value = 0.0) : tensor_(torch::full({}, value)) {}
+  const torch::Tensor& operator()() const { return tensor_; }
+  const torch::Tensor& set(double value) {
+    tensor_.fill_(value);  // fill_ takes its Scalar by value: no wrapping
+    return tensor_;
+  }
+
+ private:
+  torch::Tensor tensor_;
+};
+
 // torch::optim::Adam's step (betas 0.9 / 0.999, eps 1e-8, no weight decay: the defaults both learners use),
 // with the same operations in the same order, on a whole flat buffer at once. One step count for the buffer:
-// every parameter of a network gets its gradient at every step.
+// every parameter of a network gets its gradient at every step. A step allocates nothing: see ScalarOperand.
 class FlatAdam {
  public:
   explicit FlatAdam(std::int64_t size);
@@ -62,10 +80,19 @@ class FlatAdam {
  private:
   static constexpr double kBeta1 = 0.9, kBeta2 = 0.999, kEpsilon = 1e-8;
   torch::Tensor m_, v_, denominator_;
+  ScalarOperand beta1_{kBeta1}, beta2_{kBeta2}, epsilon_{kEpsilon}, bias_correction2_root_;
   std::int64_t steps_ = 0;
 };
 
-// target ← (1 − τ) target + τ online, in place: the Polyak update SacLearner does per tensor.
-void soft_update(torch::Tensor& target, const torch::Tensor& online, double tau);
+// target ← (1 − τ) target + τ online, in place: the Polyak update SacLearner does per tensor. Allocates nothing.
+class SoftUpdate {
+ public:
+  explicit SoftUpdate(double tau) : tau_(tau), keep_(1.0 - tau) {}
+  void operator()(torch::Tensor& target, const torch::Tensor& online) const;
+
+ private:
+  double tau_;
+  ScalarOperand keep_;  // 1 − τ
+};
 
 }  // namespace etank::rl

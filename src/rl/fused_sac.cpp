@@ -58,6 +58,7 @@ FusedSacLearner::FusedSacLearner(SacSettings settings, std::uint64_t seed)
       actor_adam_(actor_flat_.size()),
       critic_adam_(critic_flat_.size()),
       alpha_adam_(1),
+      soft_update_(settings_.tau),
       log_alpha_(torch::full({1}, std::log(settings_.initial_alpha))),
       log_alpha_gradient_(torch::zeros({1})),
       fused_actor_(settings_.actor, 2 * settings_.batch_size, actor_flat_),
@@ -141,7 +142,7 @@ UpdateStats FusedSacLearner::update_with_noise(const torch::Tensor& unit_noise, 
 
   updates_ += 1;
   if (updates_ % settings_.target_update_period == 0)
-    soft_update(target_flat_.values(), critic_flat_.values(), settings_.tau);
+    soft_update_(target_flat_.values(), critic_flat_.values());
   return stats;
 }
 

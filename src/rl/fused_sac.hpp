@@ -73,6 +73,7 @@ class FusedSacLearner final : public Learner {
   FlatParameters actor_flat_, critic_flat_, target_flat_;
   torch::Tensor actor_gradient_, critic_gradient_;
   FlatAdam actor_adam_, critic_adam_, alpha_adam_;
+  SoftUpdate soft_update_;
   torch::Tensor log_alpha_, log_alpha_gradient_;  // [1]
   Gemm gemm_;
   FusedActor fused_actor_;

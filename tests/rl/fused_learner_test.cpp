@@ -15,6 +15,7 @@
 // the steps where the ulp-moved run happens to agree closely). A correct fused learner is just another
 // rounding of the same trajectory, as close to the reference as one ulp of perturbation puts it; a wrong one
 // leaves it by orders of magnitude more within the first steps.
+#include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -29,6 +30,7 @@
 #include "io/error.hpp"
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
+#include "rl/flat_parameters.hpp"
 #include "rl/fused_sac.hpp"
 #include "rl/sac.hpp"
 
@@ -294,6 +296,37 @@ INSTANTIATE_TEST_SUITE_P(Distributions, FusedLearnerTest,
                                            Variant{"gsde_detached_features", true, true, false, false, 2},
                                            Variant{"gaussian", false, true, false, true, 2}),
                          [](const auto& info) { return info.param.name; });
+
+// FlatAdam and SoftUpdate take their scalars as preallocated float tensors (no allocation per step, see
+// ScalarOperand): the arithmetic must stay torch's, bit for bit, not merely close.
+TEST(FlatAdam, StepsBitForBitAsTorchOptimAdam) {
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(11);
+  torch::Tensor theirs = torch::randn({1000}, generator).set_requires_grad(true);
+  torch::Tensor ours = theirs.detach().clone();
+  torch::optim::Adam adam({theirs}, torch::optim::AdamOptions(3e-4));
+  FlatAdam flat(ours.numel());
+  for (int step = 0; step < 5; ++step) {
+    const torch::Tensor gradient = torch::randn({1000}, generator) * (step + 1);
+    theirs.mutable_grad() = gradient.clone();
+    adam.step();
+    flat.step(ours, gradient, 3e-4);
+    ASSERT_TRUE(torch::equal(ours, theirs.detach())) << "step " << step << ": max difference "
+                                                     << (ours - theirs.detach()).abs().max().item<double>();
+  }
+  EXPECT_FALSE(torch::equal(ours, theirs.detach() + 1e-3f)) << "the comparison can fail";
+}
+
+TEST(SoftUpdate, IsThePerTensorPolyakUpdateBitForBit) {
+  auto generator = at::make_generator<at::CPUGeneratorImpl>(12);
+  const torch::Tensor online = torch::randn({777}, generator);
+  torch::Tensor ours = torch::randn({777}, generator), theirs = ours.clone();
+  const SoftUpdate soft_update(0.005);
+  for (int step = 0; step < 3; ++step) {
+    soft_update(ours, online);
+    theirs.mul_(1.0 - 0.005).add_(online, 0.005);
+    ASSERT_TRUE(torch::equal(ours, theirs)) << "step " << step;
+  }
+}
 
 }  // namespace
 }  // namespace etank::rl
