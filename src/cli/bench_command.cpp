@@ -31,12 +31,16 @@ double tank_step_ns(int dofs, int iterations) {
 
 void add_bench_command(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Quick speed figures (see bench/ for the full suite)");
-  // Figures depend on the BLAS kernel and thread counts: every report starts with them.
-  bench->parse_complete_callback([] { fmt::print("{}\n", runtime::platform_summary_line()); });
+  // Figures depend on the BLAS kernel and thread counts: every report starts with them (printed by each
+  // benchmark once its own settings, e.g. the learner's BLAS threads, are made).
   auto* tank_bench = bench->add_subcommand("tank", "ns per gate+update");
   tank_bench->callback([] {
+    fmt::print("{}\n", runtime::platform_summary_line());
     for (int dofs : {1, 7}) fmt::print("tank gate+update, {} DoF: {:.1f} ns\n", dofs, tank_step_ns(dofs, 5000000));
   });
+#ifdef ETANK_HAVE_RL
+  add_bench_learner_command(*bench);
+#endif
   bench->require_subcommand(1);
 }
 

@@ -19,5 +19,6 @@ void add_sweep_command(CLI::App& app);      // sweep_command.cpp
 void add_study_task_command(CLI::App& app); // study_task_command.cpp (hidden: what Slurm tasks run)
 
 void add_train_command(CLI::App& app);      // train_command.cpp (built when etank_rl exists)
+void add_bench_learner_command(CLI::App& bench);  // bench_learner_command.cpp (built when etank_rl exists)
 
 }  // namespace etank::cli

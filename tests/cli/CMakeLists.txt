@@ -16,3 +16,9 @@ if(TARGET etank_sim)
     LIBS etank_io)
   add_dependencies(plot_cli_test etank)
 endif()
+if(TARGET etank_rl AND TARGET etank_sim)
+  etank_add_test(bench_learner_cli_test
+    SOURCES bench_learner_cli_test.cpp
+    LIBS etank_io)
+  add_dependencies(bench_learner_cli_test etank)
+endif()

@@ -140,6 +140,13 @@ std::vector<BadInput> bad_inputs() {
       {"video_ffmpeg_fails", kEval + "--video {ws}/clip.mp4", "Unknown encoder 'libx264'",
        tools_only({{"ffmpeg", "#!/bin/sh\necho \"Unknown encoder 'libx264'\" >&2\nexit 1\n"}}),
        "PATH={ws}/bin"},
+      // bench learner: refused at parsing, before any measurement or child process starts
+      {"bench_learner_zero_repetitions", "bench learner --repetitions 0", "--repetitions"},
+      {"bench_learner_zero_updates", "bench learner --updates 0", "--updates"},
+      {"bench_learner_negative_batch", "bench learner --batch -4", "--batch"},
+      {"bench_learner_negative_hidden_size", "bench learner --hidden 256,-1", "--hidden"},
+      {"bench_learner_zero_processes", "bench learner --processes 0", "--processes"},
+      {"bench_learner_zero_blas_threads", "bench learner --blas-threads 0", "--blas-threads"},
       // task-energy and reproduce
       {"task_energy_with_gate", "task-energy --policy zero --tank inference --out {ws}/out", "--tank must be off"},
       {"task_energy_negative_margin", "task-energy --policy zero --margin -1 --out {ws}/out", "--margin"},
