@@ -26,8 +26,11 @@ etank_add_test(rl_fused_test
   SOURCES fused_learner_test.cpp
   LIBS etank_rl)
 etank_use_torch_pch(rl_fused_test)
-# Replaces malloc and its family to count allocations: a binary of its own so no other test is affected.
-etank_add_test(rl_fused_allocation_test
-  SOURCES fused_allocation_test.cpp ../support/heap_counter.cpp
-  LIBS etank_rl)
-etank_use_torch_pch(rl_fused_allocation_test)
+# Replaces malloc and its family to count allocations: a binary of its own so no other test is affected. Not
+# under sanitizers: ASan owns malloc there, and a second definition crashed the binary (SegFault in 0.4 s).
+if(NOT ETANK_SANITIZE)
+  etank_add_test(rl_fused_allocation_test
+    SOURCES fused_allocation_test.cpp ../support/heap_counter.cpp
+    LIBS etank_rl)
+  etank_use_torch_pch(rl_fused_allocation_test)
+endif()
