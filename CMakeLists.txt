@@ -36,6 +36,10 @@ if(ETANK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Debug information names directories relative to the source root: with -g, ccache hashes the compiler's
+# working directory unless a prefix map relocates it (ccache manual, "Compiling in different directories"),
+# so without this a clean clone elsewhere (CI's) recompiles every file of the Debug/sanitizer build.
+add_compile_options($<$<CONFIG:Debug,RelWithDebInfo>:-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.>)
 if(ETANK_BUILD_FUZZERS)
   # Coverage feedback for libFuzzer in every etank library; the fuzz targets add -fsanitize=fuzzer (main).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
