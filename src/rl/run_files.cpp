@@ -17,22 +17,25 @@ namespace etank::rl {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::vector<std::string>& progress_columns() {
-  static const std::vector<std::string> columns = {
+std::vector<std::string> progress_columns(const std::vector<std::string>& port_names) {
+  std::vector<std::string> columns = {
       "epoch",          "env_steps",           "grad_steps", "wall_s",         "steps_per_s",
       "epoch_return",   "episodes",            "mean_episode_return",          "epoch_energy_spent",
       "mean_episode_energy", "max_episode_energy", "depletions", "alpha",      "actor_loss",
       "critic_loss",    "eval_return"};
+  for (const auto& port : port_names) columns.push_back("epoch_energy_spent_" + port);
   return columns;
 }
 
 std::string progress_row_text(const EpochRow& r) {
   std::ostringstream out;
-  io::CsvWriter row(out, progress_columns());
+  // The header's port names do not matter here, only their number (end_row checks the field count).
+  io::CsvWriter row(out, progress_columns(std::vector<std::string>(r.port_energy_spent_j.size())));
   out.str("");  // the header CsvWriter printed is not part of a row
   row << r.epoch << r.env_steps << r.grad_steps << r.wall_s << r.steps_per_s << r.epoch_return << r.episodes
       << r.mean_episode_return << r.epoch_energy_spent_j << r.mean_episode_energy_j << r.max_episode_energy_j
       << r.depletions << r.alpha << r.actor_loss << r.critic_loss << r.eval_return;
+  for (double spent_j : r.port_energy_spent_j) row << spent_j;
   std::string text = out.str();
   row.end_row();
   return text;
@@ -47,9 +50,10 @@ std::vector<std::string> read_progress_rows(const fs::path& run_dir, int keep_ep
   return rows;
 }
 
-void write_progress(const fs::path& run_dir, const std::vector<std::string>& rows) {
+void write_progress(const fs::path& run_dir, const std::vector<std::string>& rows,
+                    const std::vector<std::string>& port_names) {
   std::ostringstream out;
-  io::CsvWriter header(out, progress_columns());  // prints the header line
+  io::CsvWriter header(out, progress_columns(port_names));  // prints the header line
   for (const auto& row : rows) out << row << '\n';
   io::write_file_atomic(run_dir / kProgressFile, out.str());
 }

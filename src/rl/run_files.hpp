@@ -27,6 +27,9 @@ inline constexpr const char* kPolicyFile = "policy.pt";
 //   episodes                            training episodes that ended in the epoch
 //   mean_episode_return                 their mean return
 //   epoch_energy_spent                  energy that left the tank during the epoch's steps [J]
+//   epoch_energy_spent_<port>           the same through each named port of the tank (tank.ports; none for the
+//                                       paper's single tank), after the columns above; under no_refill they
+//                                       add up to epoch_energy_spent
 //   mean_episode_energy, max_episode_energy   ê at the end of the episodes that ended in the epoch [J] (Fig. 6b)
 //   depletions                          episodes whose tank was depleted in the epoch
 //   alpha, actor_loss, critic_loss      means over the epoch's updates
@@ -43,13 +46,16 @@ struct EpochRow {
   int depletions = 0;
   double alpha = 0.0, actor_loss = 0.0, critic_loss = 0.0;
   double eval_return = 0.0;
+  std::vector<double> port_energy_spent_j;  // one per port, in the tank's port order
 };
-const std::vector<std::string>& progress_columns();
+// The header for a tank with these named ports (none: the paper's tank).
+std::vector<std::string> progress_columns(const std::vector<std::string>& port_names = {});
 std::string progress_row_text(const EpochRow& row);  // one CSV line without the newline
 
 // The first keep_epochs rows of an existing progress.csv (a resumed run drops rows after its checkpoint).
 std::vector<std::string> read_progress_rows(const std::filesystem::path& run_dir, int keep_epochs);
-void write_progress(const std::filesystem::path& run_dir, const std::vector<std::string>& rows);
+void write_progress(const std::filesystem::path& run_dir, const std::vector<std::string>& rows,
+                    const std::vector<std::string>& port_names);
 
 void write_run_config(const std::filesystem::path& run_dir, const config::TrainConfig& config);
 // Throws UserError when the run directory has no readable config.yaml.

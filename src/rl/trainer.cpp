@@ -72,6 +72,7 @@ struct EpochStats {
   double episode_return_sum = 0.0, episode_energy_sum_j = 0.0, episode_energy_max_j = kNaN;
   int episodes = 0, depletions = 0, updates = 0;
   double alpha_sum = 0.0, actor_loss_sum = 0.0, critic_loss_sum = 0.0;
+  std::vector<double> port_energy_spent_j;  // per named port of the tank, in its order
   static double mean_or_nan(double sum, int count) { return count > 0 ? sum / count : kNaN; }
 };
 
@@ -80,6 +81,7 @@ struct Episode {
   bool running = false, depleted = false;
   int steps = 0;
   double episode_return = 0.0;
+  std::vector<double> port_spent_j;  // ê of each port so far (the environment reports it cumulated)
 };
 
 // One training run in progress, set up anew or resumed from its directory. The public methods are the steps
@@ -105,6 +107,8 @@ class Training {
  private:
   void collect_step(int step_in_rollout);
   void start_episode();
+  void book_port_energy(std::span<const double> port_spent_j);
+  void start_epoch_stats();
   void check_episode_length(const core::StepResult& result) const;
   void update_once();
   bool may_update() const {
@@ -134,6 +138,7 @@ class Training {
   std::uniform_real_distribution<double> uniform_action_{-1.0, 1.0};
   std::normal_distribution<double> action_noise_;
   std::vector<double> observation_, next_observation_, action_;
+  std::vector<std::string> port_names_;
   Episode episode_;
   EpochStats epoch_;
   std::chrono::steady_clock::time_point epoch_start_;
@@ -154,7 +159,9 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
       observation_(env_->spec().observation_size),
       next_observation_(env_->spec().observation_size),
       action_(env_->spec().action_size),
+      port_names_(env_->spec().tank_port_names),
       tank_level_j_(config.tank.initial_energy_j) {
+  start_epoch_stats();
   state_.env_rng.seed(io::derive_seed(config.run.seed, 1));
   state_.sample_rng.seed(io::derive_seed(config.run.seed, 2));
   state_.explore_rng.seed(io::derive_seed(config.run.seed, 3));
@@ -178,7 +185,7 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
 }
 
 void Training::start() {
-  write_progress(options_.run_dir, progress_rows_);
+  write_progress(options_.run_dir, progress_rows_, port_names_);
   write_run_config(options_.run_dir, config_);  // what this run really uses
   record_session(options_.run_dir, state_.epoch);
   epoch_start_ = std::chrono::steady_clock::now();
@@ -223,8 +230,25 @@ void Training::start_episode() {
     agent_.reset_exploration(state_.explore_rng);
     summary_.exploration_resets += 1;
   }
-  episode_ = Episode{true, false, 0, 0.0};
+  episode_ = Episode{true, false, 0, 0.0, std::vector<double>(port_names_.size(), 0.0)};
   summary_.episodes_started += 1;
+}
+
+void Training::start_epoch_stats() {
+  epoch_ = EpochStats{};
+  epoch_.port_energy_spent_j.assign(port_names_.size(), 0.0);
+}
+
+// Each port's share of this step: the increase of its cumulated ê since the previous step of the episode.
+void Training::book_port_energy(std::span<const double> port_spent_j) {
+  if (port_spent_j.size() != port_names_.size()) {
+    throw UserError(fmt::format("environment '{}' reported the energy of {} tank ports at {}, its spec names {}",
+                                env_->spec().name, port_spent_j.size(), at_env_step(), port_names_.size()));
+  }
+  for (std::size_t p = 0; p < port_spent_j.size(); ++p) {
+    epoch_.port_energy_spent_j[p] += port_spent_j[p] - episode_.port_spent_j[p];
+    episode_.port_spent_j[p] = port_spent_j[p];
+  }
 }
 
 // The episode length is the schedule's, not whatever the environment happens to default to: an environment
@@ -270,6 +294,7 @@ void Training::collect_step(int step_in_rollout) {
   episode_.episode_return += result.reward;
   epoch_.epoch_return += result.reward;
   epoch_.energy_spent_j += result.info.delta_e_j;
+  book_port_energy(result.info.tank_port_spent_j);
   tank_level_j_ = result.info.tank_level_j;
   if (result.info.tank_depleted && !episode_.depleted) {
     episode_.depleted = true;
@@ -358,8 +383,9 @@ void Training::end_epoch() {
   row.actor_loss = EpochStats::mean_or_nan(epoch_.actor_loss_sum, epoch_.updates);
   row.critic_loss = EpochStats::mean_or_nan(epoch_.critic_loss_sum, epoch_.updates);
   row.eval_return = eval_return;
+  row.port_energy_spent_j = epoch_.port_energy_spent_j;
   progress_rows_.push_back(progress_row_text(row));
-  write_progress(options_.run_dir, progress_rows_);
+  write_progress(options_.run_dir, progress_rows_, port_names_);
 
   const bool improved = std::isfinite(eval_return) && eval_return > state_.best_score;
   if (improved) state_.best_score = eval_return;
@@ -380,7 +406,7 @@ void Training::end_epoch() {
   agent_.discard_cached_noise();
   save_checkpoints(improved);
   if (std::isfinite(row.mean_episode_return)) summary_.last_mean_episode_return = row.mean_episode_return;
-  epoch_ = EpochStats{};
+  start_epoch_stats();
   epoch_start_ = std::chrono::steady_clock::now();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // A tiny analytic environment for learner tests (no MuJoCo): a point on [-1, 1] that the action moves by
 // 0.2·a per step; reward 1 − |x'|; the episode terminates when |x'| < 0.05 and is cut after max_episode_steps.
-// "Energy" |a|·0.01 J per step stands in for the tank accounting.
+// "Energy" |a|·0.01 J per step stands in for the tank accounting; a ported ToyEnv reports it through two tank
+// ports, "push" (a > 0) and "pull" (a < 0), as a ported tank does.
 #include <algorithm>
 #include <memory>
 #include <cmath>
@@ -15,7 +16,8 @@ namespace etank::testing_support {
 
 class ToyEnv final : public core::Env {
  public:
-  explicit ToyEnv(int max_episode_steps = 20) {
+  explicit ToyEnv(int max_episode_steps = 20, bool ported = false) {
+    if (ported) spec_.tank_port_names = {"push", "pull"};
     spec_.name = "toy";
     spec_.observation_size = 1;
     spec_.action_size = 1;
@@ -29,8 +31,11 @@ class ToyEnv final : public core::Env {
     x_ = start(rng_);
     steps_ = 0;
     spent_j_ = 0.0;
+    port_spent_j_[0] = port_spent_j_[1] = 0.0;
     observation_[0] = x_;
-    return {observation_, {}};
+    core::ResetResult result{observation_, {}};
+    result.info.tank_port_spent_j = port_spent();
+    return result;
   }
   core::StepResult step(std::span<const double> action) override {
     if (action.size() != 1 || !std::isfinite(action[0])) throw std::invalid_argument("toy: bad action");
@@ -46,13 +51,20 @@ class ToyEnv final : public core::Env {
     spent_j_ += result.info.delta_e_j;
     result.info.energy_spent_j = spent_j_;
     result.info.tank_level_j = 1.0 - spent_j_;
+    port_spent_j_[action[0] > 0.0 ? 0 : 1] += result.info.delta_e_j;
+    result.info.tank_port_spent_j = port_spent();
     return result;
   }
 
  private:
   core::EnvSpec spec_;
   std::mt19937_64 rng_{0};
+  std::span<const double> port_spent() const {
+    return {port_spent_j_, spec_.tank_port_names.size()};
+  }
+
   double x_ = 0.0, spent_j_ = 0.0;
+  double port_spent_j_[2] = {0.0, 0.0};
   int steps_ = 0;
   double observation_[1] = {0.0};
 };
