@@ -72,13 +72,14 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
     command.add_option("--tank-refill-stop", options.tank_refill_stop_j,
                        described("Level at or above which refills are refused [J] (exact rule only; default: none)",
                                  set, "tank.refill_stop_j"));
-    command.add_option("--tank-ports", options.tank_ports,
-                       described("Named ports sharing the tank's level, each with its own books (energy_spent_NAME "
-                                 "in the logs) and optional power limit [W]: NAME:DOFS[@WATTS],... naming the "
-                                 "environment's joint groups in order (door: arm:7,gripper:2; pendulum: hinge:1), "
-                                 "e.g. arm:7@50,gripper:2",
-                                 set, "tank.ports", "none, one tank over every joint"));
   }
+  // task-energy too: each port's share of e* (energy_spent_NAME per episode, port_task_energy_j).
+  command.add_option("--tank-ports", options.tank_ports,
+                     described("Named ports sharing the tank's level, each with its own books (energy_spent_NAME "
+                               "in the logs) and optional power limit [W]: NAME:DOFS[@WATTS],... naming the "
+                               "environment's joint groups in order (door: arm:7,gripper:2; pendulum: hinge:1), "
+                               "e.g. arm:7@50,gripper:2",
+                               set, "tank.ports", "none, one tank over every joint"));
   command.add_option("--force", options.force,
                      described("Constant external force on a body, world frame [N], from agent step STEP on: "
                                "BODY:FX,FY,FZ[@STEP]",

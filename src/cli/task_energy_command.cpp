@@ -2,6 +2,7 @@
 // e* = max over episodes of ê_N (eq:taskenergy), and recommend e0 = e*·(1 + margin), "slightly above e*".
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -65,7 +66,7 @@ void run_task_energy(TaskEnergyOptions o) {
   tank::TaskEnergyEstimator estimator;
   for (const auto& e : result.episodes) estimator.add_episode(e.energy_spent_j);
   const double e_star = estimator.task_energy_j();
-  const nlohmann::json report = {
+  nlohmann::json report = {
       {"env", o.env.env},
       {"policy", o.policy},
       {"episodes", o.episodes},
@@ -77,6 +78,15 @@ void run_task_energy(TaskEnergyOptions o) {
       {experiments::kRecommendedInitialEnergyKey, tank::initial_energy_above(e_star, o.margin)},
       {"platform", runtime::describe_platform()},
   };
+  // With named ports (--tank-ports): each port's own e*, the most energy it let out in one episode. The ports'
+  // maxima may fall in different episodes, so they add up to at least e*, not to it.
+  nlohmann::json port_task_energy = nlohmann::json::object();
+  for (std::size_t p = 0; p < result.tank_port_names.size(); ++p) {
+    double most_j = 0.0;
+    for (const auto& e : result.episodes) most_j = std::max(most_j, e.port_energy_spent_j[p]);
+    port_task_energy[result.tank_port_names[p]] = most_j;
+  }
+  report["port_task_energy_j"] = port_task_energy;
   std::ostringstream episodes_csv;
   experiments::write_episodes_csv(episodes_csv, result);
   io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());
