@@ -4,6 +4,10 @@
     tank = etank.EnergyTank(initial_energy_j=3.0, threshold_j=0.0)
     w_bar = tank.gate(w)                       # w while the tank holds energy, zeros once it is empty
     tank.update(w_bar, q_before, q_after)      # the energy the torque put in over the interval [J]
+    # beyond the paper: a fade-out band, a power limit (the gate then takes qdot), named ports
+    tank = etank.EnergyTank(initial_energy_j=3.0, smooth_band_j=0.5, power_limit_w=20.0)
+    w_bar = tank.gate(w, qdot)
+    arm = etank.MultiPortTank("arm:7@50,gripper:2", initial_energy_j=10.0)   # arm.port_spent: ê by port
 
     env = etank.make("pendulum", tank_mode="inference", initial_energy_j=2.0, max_episode_steps=200)
     obs, info = env.reset(seed=0)
@@ -19,6 +23,7 @@ asks.
 """
 from ._etank import (  # noqa: F401  (the public names)
     EnergyTank,
+    MultiPortTank,
     TaskEnergyEstimator,
     __version__,
     asset_directory,
@@ -35,6 +40,7 @@ initialize_process()
 __all__ = [
     "EnergyTank",
     "Env",
+    "MultiPortTank",
     "Passivized",
     "TaskEnergyEstimator",
     "asset_directory",

@@ -20,7 +20,8 @@ class Env(_Base):
 
     Observations and actions are float64 arrays; actions are normalised to [-1, 1]^action_size. The info dict
     carries the energy books of the step: delta_e_j, tank_level_j, energy_spent_j, tank_depleted, mech_energy_j,
-    port_work_j, passivity_residual_j, the joints' q [rad], qdot [rad/s], tau [N m] and the task's metrics.
+    port_work_j, passivity_residual_j, port_energy_spent_j (ê of each named tank port, by name; empty without
+    ports), the joints' q [rad], qdot [rad/s], tau [N m] and the task's metrics.
     """
 
     metadata = {"render_modes": []}
@@ -37,6 +38,7 @@ class Env(_Base):
         self.physics_dt_s = core_env.physics_dt_s
         self.joint_count = core_env.joint_count
         self.metric_names = list(core_env.metric_names)
+        self.tank_port_names = list(core_env.tank_port_names)
         if _spaces is not None:
             self.observation_space = _spaces.Box(-np.inf, np.inf, shape=(self.observation_size,), dtype=np.float64)
             self.action_space = _spaces.Box(-1.0, 1.0, shape=(self.action_size,), dtype=np.float64)
@@ -63,13 +65,18 @@ class Env(_Base):
 
 
 def make(name="pendulum", *, tank_mode="off", initial_energy_j=None, threshold_j=0.0, rule="no_refill",
-         max_energy_j=None, max_episode_steps=None, force=None, periodic_force=None, passivity_tolerance_j=1e-6,
+         max_energy_j=None, smooth_band_j=0.0, smooth_profile="cosine", power_limit_w=None, refill_stop_j=None,
+         tank_ports=None, max_episode_steps=None, force=None, periodic_force=None, passivity_tolerance_j=1e-6,
          model_file=None):
     """An environment by name (etank.env_names()) with the tank in one of etank.tank_modes():
     off (ê measured, no gate), inference (gate), extended_termination, extended_state.
 
     initial_energy_j: e0 [J]; by default effectively unlimited (1e12 J) as in the CLI, so that only a budget
-    given on purpose can deplete. force / periodic_force: the CLI's --force / --force-periodic texts.
+    given on purpose can deplete. The tank's other keywords are EnergyTank's and the CLI's --tank-* flags:
+    smooth_band_j / smooth_profile (fade the torque out over [ε, ε + b]), power_limit_w (P_max [W]),
+    refill_stop_j (exact rule). tank_ports: named ports over the environment's joint groups, as the CLI's text
+    ("arm:7@50,gripper:2") or a list of (name, dofs[, power_limit_w]); info["port_energy_spent_j"] then holds
+    each port's ê. force / periodic_force: the CLI's --force / --force-periodic texts.
     """
     if initial_energy_j is None:
         initial_energy_j = 1e12
@@ -78,6 +85,8 @@ def make(name="pendulum", *, tank_mode="off", initial_energy_j=None, threshold_j
         raise ValueError(f"max_episode_steps: expected an integer >= 1, got {max_episode_steps!r}")
     return Env(_etank.make_env(name=name, tank_mode=tank_mode, initial_energy_j=float(initial_energy_j),
                                threshold_j=float(threshold_j), rule=rule, max_energy_j=max_energy_j,
+                               smooth_band_j=float(smooth_band_j), smooth_profile=smooth_profile,
+                               power_limit_w=power_limit_w, refill_stop_j=refill_stop_j, tank_ports=tank_ports,
                                max_episode_steps=None if max_episode_steps is None else int(max_episode_steps),
                                force=force, periodic_force=periodic_force,
                                passivity_tolerance_j=float(passivity_tolerance_j), model_file=model_file))

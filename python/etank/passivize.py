@@ -14,7 +14,8 @@ class Passivized:
     Each call first accounts the interval that just ended (the torque applied since the previous call and the
     joints' displacement over it: tank.update), then asks policy(observation) for a torque and gates it
     (tank.gate). The torque must be held constant until the next call, as a torque loop does. Torques from
-    elsewhere (no policy) go through filter(tau, q). The tank's keyword arguments are EnergyTank's.
+    elsewhere (no policy) go through filter(tau, q). The tank's keyword arguments are EnergyTank's; with
+    power_limit_w the joint velocities qdot are needed too (guard(observation, q, qdot)).
     """
 
     def __init__(self, policy=None, **tank_config):
@@ -29,8 +30,9 @@ class Passivized:
         self._q_previous = None
         self._tau_applied = None
 
-    def filter(self, tau, q):
-        """Accounts the interval since the previous call with q, then gates tau; returns the torque to apply."""
+    def filter(self, tau, q, qdot=None):
+        """Accounts the interval since the previous call with q, then gates tau (with qdot [rad/s] for a power
+        limit); returns the torque to apply."""
         tau = _vector(tau, "tau")
         q = _vector(q, "q")
         if tau.shape != q.shape:
@@ -39,15 +41,15 @@ class Passivized:
             if q.shape != self._q_previous.shape:
                 raise ValueError(f"q has {q.size} components, {self._q_previous.size} at the previous step")
             self.tank.update(self._tau_applied, self._q_previous, q)
-        tau_bar = self.tank.gate(tau)
+        tau_bar = self.tank.gate(tau, qdot)
         self._q_previous = q
         self._tau_applied = tau_bar
         return tau_bar
 
-    def __call__(self, observation, q):
+    def __call__(self, observation, q, qdot=None):
         if self.policy is None:
             raise ValueError("Passivized: no policy given; use filter(tau, q)")
-        return self.filter(self.policy(observation), q)
+        return self.filter(self.policy(observation), q, qdot)
 
     @property
     def level(self):
