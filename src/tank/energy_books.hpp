@@ -13,6 +13,7 @@
 // came back). Any double energy >= 2⁻¹² J converts without rounding (its last bit is worth >= 2⁻⁶⁴ J); a
 // smaller one is rounded by less than 2⁻⁶⁴ J ≈ 5.4e-20 J. Capacity: 2⁶² J in each book (std::overflow_error
 // beyond — unreachable for any physical system, but never silent).
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -79,28 +80,41 @@ class EnergyBooks {
 
   /// Quanta to joules, rounded within one unit in the last place. Without the compiler's 128-bit
   /// conversions (library calls that would double the cost of a tank step).
+  /// The split quanta = high·2⁶⁴ + low with a signed low ∈ [−2⁶³, 2⁶³) needs one signed conversion (an
+  /// unsigned one is several instructions without AVX-512) and is odd: to_joules(−q) == −to_joules(q).
   static double to_joules(Quanta quanta) {
-    const auto low = static_cast<std::int64_t>(quanta);
-    if (low == quanta) return static_cast<double>(low) / kQuantaPerJoule;  // |quanta| < 2⁶³: one rounding
-    const auto high = static_cast<std::int64_t>(quanta >> 64);           // exact in a double below 2⁵³ J
-    const auto rest = static_cast<std::uint64_t>(quanta);                // quanta = high·2⁶⁴ + rest
-    return static_cast<double>(high) + static_cast<double>(rest) / kQuantaPerJoule;
+    const auto low = static_cast<std::int64_t>(quanta);  // the low 64 bits, two's complement
+    const auto high = static_cast<std::int64_t>((quanta - low) >> 64);  // exact in a double below 2⁵³ J
+    if (high == 0) return static_cast<double>(low) / kQuantaPerJoule;  // |quanta| < 2⁶³: one rounding
+    return static_cast<double>(high) + static_cast<double>(low) / kQuantaPerJoule;
   }
 
  private:
   static constexpr Quanta kBookCapacity = static_cast<Quanta>(1) << 126;  // 2⁶² J
   [[noreturn]] static void overflow();
   [[noreturn]] static void refuse(double energy_j);
+  // Whether 0 <= x < 2⁶³ is not an integer, from its bits: the mantissa bits below the binary point are not
+  // all zero (none below for x >= 2⁵²; all of them, and the exponent, for x < 1: any x > 0 there).
+  static bool has_fraction(double x) {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    const int point = 1075 - static_cast<int>(bits >> 52);  // fraction bits in the 52-bit mantissa field
+    const std::uint64_t below_point =
+        point > 52 ? ~std::uint64_t{0} : (std::uint64_t{1} << std::max(point, 0)) - 1;
+    return (bits & below_point) != 0;
+  }
   // energy_j in quanta, rounded up or down; booked_j the same in joules (exact).
   static Quanta quanta_of(double energy_j, bool round_up, double& booked_j) {
     if (!(energy_j >= 0.0 && energy_j <= 0x1p62)) refuse(energy_j);
     const double scaled = energy_j * kQuantaPerJoule;  // exact: a power of two
     if (scaled < 0x1p63) {
       // Truncation is floor for a non-negative value; one more quantum if rounding up lost a fraction.
-      // (std::ceil would be a library call on baseline x86-64.) Below 2⁵³ the integer is exact in a double;
-      // above, scaled is already an integer.
+      // (std::ceil would be a library call on baseline x86-64.) The fraction is read off scaled's bits, in
+      // parallel with the truncation and without a branch: whether an outflow below 2⁻¹² J has one is as good
+      // as random from tick to tick (e.g. inside a smooth band, where it changes in its last bits), and both a
+      // mispredicted branch and the round trip int → double → compare sat on the tick's level → books → level
+      // chain.
       auto whole = static_cast<std::int64_t>(scaled);
-      if (round_up && static_cast<double>(whole) < scaled) ++whole;
+      if (round_up) whole += static_cast<std::int64_t>(has_fraction(scaled));
       booked_j = static_cast<double>(whole) / kQuantaPerJoule;
       return whole;
     }
