@@ -157,8 +157,9 @@ double EnergyTank::update(std::span<const double> w, std::span<const double> q_b
                           std::span<const double> q_after) {
   require_same_size(w.size(), q_before.size(), "q_before");
   require_same_size(w.size(), q_after.size(), "q_after");
-  double work_j = 0.0;
-  for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * (q_after[i] - q_before[i]);
+  // The books' order (gate_shaping.hpp): the same work as update_with_displacement(w, q_after − q_before).
+  const double work_j =
+      sum_interleaved(w.size(), [&](std::size_t i) { return w[i] * (q_after[i] - q_before[i]); });
   // Any NaN/Inf input makes the sum non-finite (inf·0 and inf−inf are NaN): check the rare path only.
   if (!std::isfinite(work_j)) {
     require_finite(w, "torque");
@@ -171,10 +172,7 @@ double EnergyTank::update(std::span<const double> w, std::span<const double> q_b
 
 double EnergyTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
   require_same_size(w.size(), displacement.size(), "displacement");
-  // Summed from 0.0 in a plain loop: dot_in_order (one addition fewer) measured 10 ns slower per hard-gate
-  // tick here (24–25 vs 13–17 ns, tank_bench), so the paper's path keeps this form.
-  double work_j = 0.0;
-  for (std::size_t i = 0; i < w.size(); ++i) work_j += w[i] * displacement[i];
+  const double work_j = dot_interleaved(w, displacement);  // the books' order (gate_shaping.hpp)
   if (!std::isfinite(work_j)) {
     require_finite(w, "torque");
     require_finite(displacement, "displacement");

@@ -116,6 +116,41 @@ inline double dot_in_order(std::span<const double> a, std::span<const double> b)
   return sum;
 }
 
+/// Σ product(i) over i < n in four interleaved partial sums: s_k = Σ_{i ≡ k (mod 4)} product(i) in index
+/// order, then (s₀ + s₁) + (s₂ + s₃); each s_k starts from its first term (no 0.0 + x). Up to 3 terms this
+/// is the plain index-order sum (a missing s_k adds nothing); from 4 on it rounds along another tree (the
+/// same error bound, n·2⁻⁵³·Σ|termᵢ|). Why: the actuator work sits on the tick's level → σ → w̄ → wᵀΔq →
+/// books → level chain inside a smooth band, and at 7 DoF this is 3 additions deep instead of 6 or 7
+/// (tank_bench). All of the tank's books take their work in this one order (EnergyTank::update and
+/// update_with_displacement, a multi-port tank's ports), so that one interval books the same quanta
+/// whichever call accounts it. product(i) must be pure.
+template <class Product>
+inline double sum_interleaved(std::size_t n, Product product) {
+  if (n < 4) {
+    if (n == 0) return 0.0;
+    double sum = product(0);
+    for (std::size_t i = 1; i < n; ++i) sum += product(i);
+    return sum;
+  }
+  double s0 = product(0), s1 = product(1), s2 = product(2), s3 = product(3);
+  std::size_t i = 4;
+  for (; i + 4 <= n; i += 4) {
+    s0 += product(i);
+    s1 += product(i + 1);
+    s2 += product(i + 2);
+    s3 += product(i + 3);
+  }
+  if (i < n) s0 += product(i);
+  if (i + 1 < n) s1 += product(i + 1);
+  if (i + 2 < n) s2 += product(i + 2);
+  return (s0 + s1) + (s2 + s3);
+}
+
+/// aᵀb by sum_interleaved: the order of the tank's books (wᵀΔq). \pre b.size() >= a.size() (not checked).
+inline double dot_interleaved(std::span<const double> a, std::span<const double> b) {
+  return sum_interleaved(a.size(), [a, b](std::size_t i) { return a[i] * b[i]; });
+}
+
 /// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
 /// gate is then the hard gate bit for bit. w and w_bar may alias. \pre w_bar.size() >= w.size() (not
 /// checked). Never throws.

@@ -12,6 +12,8 @@ namespace {
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
 double dot(std::span<const double> a, std::span<const double> b) { return dot_in_order(a, b); }
+// A port's work in the books' order: with one port, the same quanta as an EnergyTank.
+double work(std::span<const double> w, std::span<const double> dq) { return dot_interleaved(w, dq); }
 
 }  // namespace
 
@@ -151,8 +153,8 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   double offered_j = 0.0;
   // Outflows first, port by port.
   for (auto& port : ports_) {
-    const double work_j = dot(w.subspan(port.first, port.config.dofs),
-                              displacement.subspan(port.first, port.config.dofs));
+    const double work_j = work(w.subspan(port.first, port.config.dofs),
+                               displacement.subspan(port.first, port.config.dofs));
     if (!std::isfinite(work_j)) {
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
     }
@@ -171,8 +173,8 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   double accepted_j = accepted_refill_j(config_, level_j_, offered_j);
   for (auto& port : ports_) {
     if (accepted_j <= 0.0) break;
-    const double work_j = dot(w.subspan(port.first, port.config.dofs),
-                              displacement.subspan(port.first, port.config.dofs));
+    const double work_j = work(w.subspan(port.first, port.config.dofs),
+                               displacement.subspan(port.first, port.config.dofs));
     if (work_j >= 0.0) continue;
     const double inflow_j = std::min(-work_j, accepted_j);
     accepted_j -= inflow_j;
