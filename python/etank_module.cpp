@@ -125,6 +125,14 @@ py::array_t<double> gated(const Tank& t, bool needs_velocity, const py::handle& 
   return out;
 }
 
+// update_with_displacement(w, Δq) of either tank kind.
+template <typename Tank>
+double updated_with_displacement(Tank& t, const py::handle& w, const py::handle& displacement) {
+  const DoubleArray a = as_vector(w, "w");
+  const DoubleArray d = as_vector(displacement, "displacement");
+  return t.update_with_displacement(span_of(a), span_of(d));
+}
+
 // update(w, q_before, q_after) of either tank kind, through the displacement.
 template <typename Tank>
 double updated(Tank& t, const py::handle& w, const py::handle& q_before, const py::handle& q_after) {
@@ -323,14 +331,8 @@ PYBIND11_MODULE(_etank, m) {
           },
           py::arg("w"), py::arg("q_before"), py::arg("q_after"),
           "Accounts one interval with w held constant; returns the energy that left the tank [J]")
-      .def(
-          "update_with_displacement",
-          [](tank::EnergyTank& t, const py::handle& w, const py::handle& displacement) {
-            const ep::DoubleArray a = ep::as_vector(w, "w");
-            const ep::DoubleArray d = ep::as_vector(displacement, "displacement");
-            return t.update_with_displacement(ep::span_of(a), ep::span_of(d));
-          },
-          py::arg("w"), py::arg("displacement"));
+      .def("update_with_displacement", &ep::updated_with_displacement<tank::EnergyTank>, py::arg("w"),
+           py::arg("displacement"));
   config_properties(energy_tank);
 
   py::class_<tank::MultiPortTank> multi_port_tank(m, "MultiPortTank");
@@ -361,14 +363,8 @@ PYBIND11_MODULE(_etank, m) {
       .def("update", &ep::updated<tank::MultiPortTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
            "Accounts one interval with w held constant, each port's slice in its own books and the tank's; "
            "returns the net energy that left the tank [J]")
-      .def(
-          "update_with_displacement",
-          [](tank::MultiPortTank& t, const py::handle& w, const py::handle& displacement) {
-            const ep::DoubleArray a = ep::as_vector(w, "w");
-            const ep::DoubleArray d = ep::as_vector(displacement, "displacement");
-            return t.update_with_displacement(ep::span_of(a), ep::span_of(d));
-          },
-          py::arg("w"), py::arg("displacement"))
+      .def("update_with_displacement", &ep::updated_with_displacement<tank::MultiPortTank>, py::arg("w"),
+           py::arg("displacement"))
       .def_property_readonly("dofs", &tank::MultiPortTank::dofs, "the torque vector's size: the ports' dofs summed")
       .def_property_readonly("port_names", [](const tank::MultiPortTank& t) {
         std::vector<std::string> names;
