@@ -56,13 +56,22 @@ std::vector<Claim> pendulum_claims(const AgentFigures& inf, const AgentFigures& 
                     std::all_of(task.begin(), task.end(), [](double r) { return r < 1.0; })});
 
   const double error_inf = mean(inf.final_position_error), error_e0 = mean(e0.final_position_error);
-  const double tv_inf = mean(inf.torque_total_variation_nm), tv_e0 = mean(e0.torque_total_variation_nm);
-  claims.push_back({"R4", "same position error in inference, φ_e0 smoother",
-                    fmt::format("final d: φ∞ {:.4f}, φ_e0 {:.4f}; torque total variation per episode: φ∞ {:.2f}, "
-                                "φ_e0 {:.2f} N·m",
-                                error_inf, error_e0, tv_inf, tv_e0),
-                    "final d within 0.02 of each other and φ_e0's torque variation lower",
-                    std::abs(error_e0 - error_inf) <= 0.02 && tv_e0 < tv_inf});
+  const std::vector<double>& excess_inf = inf.position_error_excess_variation;
+  const std::vector<double>& excess_e0 = e0.position_error_excess_variation;
+  assert(excess_inf.size() == excess_e0.size());
+  bool smoother_every_seed = !excess_e0.empty();
+  for (std::size_t s = 0; s < excess_e0.size(); ++s) {
+    smoother_every_seed = smoother_every_seed && excess_e0[s] < excess_inf[s];
+  }
+  claims.push_back({"R4", "same position error in inference, φ_e0 with a smoother trajectory",
+                    fmt::format("final d: φ∞ {:.4f}, φ_e0 {:.4f}; d's variation beyond a monotone approach per "
+                                "seed: φ∞ {}, φ_e0 {} (torque total variation per seed, not judged: φ∞ {}, φ_e0 {} "
+                                "N·m)",
+                                error_inf, error_e0, list(excess_inf, 3), list(excess_e0, 3),
+                                list(inf.torque_total_variation_nm, 1), list(e0.torque_total_variation_nm, 1)),
+                    "final d within 0.02 of each other (mean over seeds) and φ_e0's d varies less beyond a "
+                    "monotone approach, TV(d) − (d₀ − d_N) (Fig. 6c), on every seed",
+                    std::abs(error_e0 - error_inf) <= 0.02 && smoother_every_seed});
   return claims;
 }
 

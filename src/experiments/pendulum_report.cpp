@@ -116,6 +116,7 @@ AgentSummary summarize(const AgentRuns& r) {
     f.task_energy_j.push_back(i.task_energy_j);
     f.final_position_error.push_back(i.final_position_error);
     f.torque_total_variation_nm.push_back(i.torque_variation_nm);
+    f.position_error_excess_variation.push_back(i.error_excess_variation);
     s.position_error_total_variation.push_back(i.error_variation);
   }
   return s;
@@ -136,7 +137,8 @@ json to_json(const AgentSummary& s) {
           {"final_position_error_per_seed", f.final_position_error},
           {"torque_total_variation_nm", mean(f.torque_total_variation_nm)},
           {"torque_total_variation_nm_per_seed", f.torque_total_variation_nm},
-          {"position_error_total_variation", mean(s.position_error_total_variation)}};
+          {"position_error_total_variation", mean(s.position_error_total_variation)},
+          {"position_error_excess_variation_per_seed", f.position_error_excess_variation}};
 }
 
 std::string markdown(const PendulumStudyOptions& o, const std::map<std::string, AgentSummary>& a,

@@ -66,7 +66,7 @@ InferenceCurves read_inference(const fs::path& run) {
   const auto spent = column(table, "energy_spent", path);
   InferenceCurves curves;
   std::vector<double> counts;
-  double final_error_sum = 0.0, final_error_count = 0.0, tv_tau = 0.0, tv_d = 0.0;
+  double final_error_sum = 0.0, final_error_count = 0.0, tv_tau = 0.0, tv_d = 0.0, net_d = 0.0;
   std::set<double> episodes;
   for (std::size_t i = 0; i < step.size(); ++i) {
     const auto k = static_cast<std::size_t>(step[i]);
@@ -82,8 +82,10 @@ InferenceCurves read_inference(const fs::path& run) {
     curves.task_energy_j = std::max(curves.task_energy_j, spent[i]);
     episodes.insert(episode[i]);
     if (i > 0 && episode[i] == episode[i - 1]) {
+      const double d_before = 1.0 - std::sin(q[i - 1]);
       tv_tau += std::abs(tau[i] - tau[i - 1]);
-      tv_d += std::abs(d - (1.0 - std::sin(q[i - 1])));
+      tv_d += std::abs(d - d_before);
+      net_d += d_before - d;  // telescopes to d_0 − d_N over an episode
     }
   }
   if (counts.empty()) throw UserError(path + " has no step");
@@ -99,6 +101,7 @@ InferenceCurves read_inference(const fs::path& run) {
   curves.final_position_error = final_error_sum / final_error_count;
   curves.torque_variation_nm = tv_tau / static_cast<double>(episodes.size());
   curves.error_variation = tv_d / static_cast<double>(episodes.size());
+  curves.error_excess_variation = (tv_d - net_d) / static_cast<double>(episodes.size());
   return curves;
 }
 

@@ -24,6 +24,9 @@ struct InferenceCurves {
   double task_energy_j = 0.0;        // e*: the largest ê_N of the episodes [J]
   double final_position_error = 0.0; // d over the last 50 steps
   double torque_variation_nm = 0.0, error_variation = 0.0;  // total variation per episode
+  // TV(d) − (d_0 − d_N) per episode: how far d moves beyond a monotone approach to its final value
+  // (overshoot, oscillation). 0 for a trajectory that only ever closes in; the swing-up's own 2 is not in it.
+  double error_excess_variation = 0.0;
 };
 
 // steps.csv of a Pendulum evaluation (etank evaluate --log-steps).

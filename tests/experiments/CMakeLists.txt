@@ -14,3 +14,6 @@ endif()
 etank_add_test(study_plan_test
   SOURCES study_plan_test.cpp
   LIBS etank_experiments)
+etank_add_test(pendulum_claims_test
+  SOURCES pendulum_claims_test.cpp
+  LIBS etank_experiments)
