@@ -21,6 +21,8 @@ add_library(etank_rl
   torchscript.cpp
   sac_policy.cpp
   trainer.cpp
+  loop_state.cpp
+  policy_evaluation.cpp
   run_files.cpp
   divergence_guard.cpp
   learner_speed.cpp)

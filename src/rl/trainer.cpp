@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <span>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -16,6 +15,8 @@
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/divergence_guard.hpp"
+#include "rl/loop_state.hpp"
+#include "rl/policy_evaluation.hpp"
 #include "rl/replay_buffer.hpp"
 #include "rl/run_files.hpp"
 #include "rl/torchscript.hpp"
@@ -26,45 +27,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The trainer's own state between epochs (saved in every checkpoint): counters, random streams, best score.
-struct LoopState {
-  int epoch = 0;  // epochs completed
-  std::int64_t env_steps = 0, grad_steps = 0;
-  double wall_s = 0.0;
-  double best_score = -std::numeric_limits<double>::infinity();
-  std::mt19937_64 env_rng, sample_rng, explore_rng;
-};
-
-std::string rng_text(const std::mt19937_64& rng) {
-  std::ostringstream out;
-  out << rng;
-  return out.str();
-}
-
-void rng_from(const json& j, const char* key, std::mt19937_64& rng) {
-  std::istringstream in(j.at(key).get<std::string>());
-  in >> rng;
-  if (!in) throw UserError(fmt::format("checkpoint: random state '{}' is unreadable", key));
-}
-
-json to_json(const LoopState& s) {
-  return {{"epoch", s.epoch}, {"env_steps", s.env_steps}, {"grad_steps", s.grad_steps}, {"wall_s", s.wall_s},
-          {"best_score", std::isfinite(s.best_score) ? json(s.best_score) : json(nullptr)},
-          {"env_rng", rng_text(s.env_rng)}, {"sample_rng", rng_text(s.sample_rng)},
-          {"explore_rng", rng_text(s.explore_rng)}};
-}
-
-void from_json(const json& j, LoopState& s) {
-  s.epoch = j.at("epoch").get<int>();
-  s.env_steps = j.at("env_steps").get<std::int64_t>();
-  s.grad_steps = j.at("grad_steps").get<std::int64_t>();
-  s.wall_s = j.at("wall_s").get<double>();
-  s.best_score = j.at("best_score").is_null() ? -std::numeric_limits<double>::infinity() : j.at("best_score").get<double>();
-  rng_from(j, "env_rng", s.env_rng);
-  rng_from(j, "sample_rng", s.sample_rng);
-  rng_from(j, "explore_rng", s.explore_rng);
-}
 
 // What one epoch adds up to (one progress.csv row).
 struct EpochStats {
@@ -332,30 +294,12 @@ void Training::update_once() {
   epoch_.critic_loss_sum += stats.critic_loss;
 }
 
-// Mean undiscounted return of deterministic episodes (the policy as it would be evaluated), on an environment
-// of its own whose episodes last evaluation.episode_steps.
+// The periodic evaluation that picks checkpoints/best (policy_evaluation.hpp), seeded per epoch.
 double Training::evaluate() {
-  std::mt19937_64 unused(0);
   const std::uint64_t seed = io::derive_seed(config_.run.seed, 100 + static_cast<std::uint64_t>(state_.epoch));
-  std::vector<double> observation(agent_.observation_size()), action(agent_.action_size());
-  double total = 0.0;
-  for (int episode = 0; episode < config_.evaluation.episodes; ++episode) {
-    const auto reset = eval_env_->reset(io::derive_seed(seed, static_cast<std::uint64_t>(episode)));
-    observation.assign(reset.observation.begin(), reset.observation.end());
-    for (int step = 0; step < config_.evaluation.episode_steps; ++step) {
-      const auto where = [&] {
-        return fmt::format("the evaluation after epoch {}, episode {}, step {}", state_.epoch, episode + 1, step + 1);
-      };
-      agent_.act(observation, action, /*deterministic=*/true, unused);
-      guard_.check_values(where, "the policy's action", action);
-      const auto result = eval_env_->step(action);
-      guard_.check_reward(where, result.reward);
-      total += result.reward;
-      observation.assign(result.observation.begin(), result.observation.end());
-      if (result.terminated || result.truncated) break;
-    }
-  }
-  return total / config_.evaluation.episodes;
+  return mean_deterministic_return(agent_, *eval_env_, {config_.evaluation.episodes, config_.evaluation.episode_steps,
+                                                        seed, state_.epoch},
+                                   guard_);
 }
 
 void Training::end_epoch() {
