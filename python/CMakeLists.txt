@@ -29,7 +29,7 @@ set(ETANK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/etank)
 set(ETANK_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/etank)
 
 # NO_EXTRAS: no link-time optimisation of thin bindings (its serial LTRANS link cost more CI time than it saves).
-pybind11_add_module(etank_python MODULE NO_EXTRAS etank_module.cpp)
+pybind11_add_module(etank_python MODULE NO_EXTRAS etank_module.cpp bindings.cpp tank_bindings.cpp env_bindings.cpp)
 set_target_properties(etank_python PROPERTIES OUTPUT_NAME _etank LIBRARY_OUTPUT_DIRECTORY ${ETANK_PYTHON_PACKAGE_DIR})
 target_compile_definitions(etank_python PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
 # runtime::initialize_process() compiled into the module without torch: the module must not load Debian's

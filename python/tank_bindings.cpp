@@ -1,0 +1,188 @@
+// The tanks in Python: EnergyTank and MultiPortTank with every variant of tank/ as keyword arguments, and the
+// task-energy estimator. Bad arguments are ValueErrors naming them (std::invalid_argument is translated).
+#include <pybind11/stl.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "bindings.hpp"
+#include "tank/multi_port_tank.hpp"
+#include "tank/task_energy.hpp"
+
+namespace etank::python {
+namespace {
+
+// The gate of either tank kind: with q̇ when given (needed, and used, by a power limit).
+template <typename Tank>
+py::array_t<double> gated(const Tank& t, bool needs_velocity, const py::handle& w, const py::handle& qdot) {
+  const DoubleArray in = as_vector(w, "w");
+  py::array_t<double> out(in.size());
+  const std::span<double> w_bar(out.mutable_data(), static_cast<std::size_t>(out.size()));
+  if (qdot.is_none()) {
+    if (needs_velocity) throw py::value_error("gate: this tank has a power limit: pass qdot, the joint velocities");
+    t.gate(span_of(in), w_bar);
+  } else {
+    const DoubleArray v = as_vector(qdot, "qdot");
+    t.gate(span_of(in), span_of(v), w_bar);
+  }
+  return out;
+}
+
+// update_with_displacement(w, Δq) of either tank kind.
+template <typename Tank>
+double updated_with_displacement(Tank& t, const py::handle& w, const py::handle& displacement) {
+  const DoubleArray a = as_vector(w, "w");
+  const DoubleArray d = as_vector(displacement, "displacement");
+  return t.update_with_displacement(span_of(a), span_of(d));
+}
+
+// update(w, q_before, q_after) of either tank kind, through the displacement.
+template <typename Tank>
+double updated(Tank& t, const py::handle& w, const py::handle& q_before, const py::handle& q_after) {
+  const DoubleArray a = as_vector(w, "w");
+  const DoubleArray b = as_vector(q_before, "q_before");
+  const DoubleArray c = as_vector(q_after, "q_after");
+  if (b.size() != a.size() || c.size() != a.size()) {
+    throw py::value_error("update: w, q_before and q_after have " + std::to_string(a.size()) + ", " +
+                          std::to_string(b.size()) + " and " + std::to_string(c.size()) + " entries");
+  }
+  std::vector<double> displacement(static_cast<std::size_t>(a.size()));
+  for (std::size_t i = 0; i < displacement.size(); ++i) displacement[i] = c.data()[i] - b.data()[i];
+  return t.update_with_displacement(span_of(a), displacement);
+}
+
+}  // namespace
+
+void bind_tanks(py::module_& m) {
+  py::enum_<tank::UpdateRule>(m, "UpdateRule")
+      .value("no_refill", tank::UpdateRule::no_refill)
+      .value("exact", tank::UpdateRule::exact);
+
+  // The tank's keyword arguments, shared by EnergyTank and MultiPortTank.
+  const auto tank_arguments = [](double initial_energy_j, double threshold_j, std::string rule,
+                                 std::optional<double> max_energy_j, double smooth_band_j, std::string smooth_profile,
+                                 std::optional<double> power_limit_w, std::optional<double> refill_stop_j) {
+    return tank_config({initial_energy_j, threshold_j, std::move(rule), max_energy_j, smooth_band_j,
+                            std::move(smooth_profile), power_limit_w, refill_stop_j});
+  };
+  const auto config_properties = [](auto& cls) {
+    using Tank = typename std::remove_reference_t<decltype(cls)>::type;
+    cls.def_property_readonly("level", &Tank::level, "e_k [J]")
+        .def_property_readonly("spent", &Tank::spent, "ê_k [J]: the energy that left the tank")
+        .def_property_readonly("refilled", &Tank::refilled, "accepted refills [J]")
+        .def_property_readonly("depleted", &Tank::depleted, "level <= threshold")
+        .def_property_readonly("gate_factor", [](const Tank& t) { return t.gate_factor(); },
+                               "σ(e) ∈ [0, 1]: the share of the torque the level lets through (before power limits)")
+        .def_property_readonly("initial_energy_j", [](const Tank& t) { return t.config().initial_energy_j; })
+        .def_property_readonly("threshold_j", [](const Tank& t) { return t.config().threshold_j; })
+        .def_property_readonly("rule", [](const Tank& t) { return std::string(tank::to_string(t.config().rule)); })
+        .def_property_readonly("max_energy_j", [](const Tank& t) { return t.config().max_energy_j; })
+        .def_property_readonly("smooth_band_j", [](const Tank& t) { return t.config().smooth_band_j; })
+        .def_property_readonly("smooth_profile",
+                               [](const Tank& t) { return std::string(tank::to_string(t.config().smooth_profile)); })
+        .def_property_readonly("power_limit_w", [](const Tank& t) { return t.config().power_limit_w; })
+        .def_property_readonly("refill_stop_j", [](const Tank& t) { return t.config().refill_stop_j; })
+        .def("reset", &Tank::reset, "back to e0, every book empty");
+  };
+  const char* gate_doc =
+      "w̄ = α·w (a new array): α = σ(e), 1 above the band and 0 once the level is at or below the threshold, "
+      "times the power limit's share when one is set (then qdot, the joint velocities at the interval's start, "
+      "is required)";
+
+  py::class_<tank::EnergyTank> energy_tank(m, "EnergyTank");
+  energy_tank
+      .def(py::init([tank_arguments](double initial_energy_j, double threshold_j, const std::string& rule,
+                                     std::optional<double> max_energy_j, double smooth_band_j,
+                                     const std::string& smooth_profile, std::optional<double> power_limit_w,
+                                     std::optional<double> refill_stop_j) {
+             return tank::EnergyTank(tank_arguments(initial_energy_j, threshold_j, rule, max_energy_j, smooth_band_j,
+                                                    smooth_profile, power_limit_w, refill_stop_j));
+           }),
+           py::kw_only(), py::arg("initial_energy_j") = 1.0, py::arg("threshold_j") = 0.0,
+           py::arg("rule") = "no_refill", py::arg("max_energy_j") = py::none(), py::arg("smooth_band_j") = 0.0,
+           py::arg("smooth_profile") = "cosine", py::arg("power_limit_w") = py::none(),
+           py::arg("refill_stop_j") = py::none())
+      .def(
+          "gate",
+          [](const tank::EnergyTank& t, const py::handle& w, const py::handle& qdot) {
+            return gated(t, t.config().power_limit_w.has_value(), w, qdot);
+          },
+          py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
+      .def(
+          "update",
+          [](tank::EnergyTank& t, const py::handle& w, const py::handle& q_before, const py::handle& q_after) {
+            const DoubleArray a = as_vector(w, "w");
+            const DoubleArray b = as_vector(q_before, "q_before");
+            const DoubleArray c = as_vector(q_after, "q_after");
+            return t.update(span_of(a), span_of(b), span_of(c));
+          },
+          py::arg("w"), py::arg("q_before"), py::arg("q_after"),
+          "Accounts one interval with w held constant; returns the energy that left the tank [J]")
+      .def("update_with_displacement", &updated_with_displacement<tank::EnergyTank>, py::arg("w"),
+           py::arg("displacement"));
+  config_properties(energy_tank);
+
+  py::class_<tank::MultiPortTank> multi_port_tank(m, "MultiPortTank");
+  multi_port_tank
+      .def(py::init([tank_arguments](const py::handle& ports, double initial_energy_j, double threshold_j,
+                                     const std::string& rule, std::optional<double> max_energy_j,
+                                     double smooth_band_j, const std::string& smooth_profile,
+                                     std::optional<double> power_limit_w, std::optional<double> refill_stop_j) {
+             return tank::MultiPortTank(tank_arguments(initial_energy_j, threshold_j, rule, max_energy_j,
+                                                       smooth_band_j, smooth_profile, power_limit_w, refill_stop_j),
+                                        tank_ports_of(ports));
+           }),
+           py::arg("ports"), py::kw_only(), py::arg("initial_energy_j") = 1.0, py::arg("threshold_j") = 0.0,
+           py::arg("rule") = "no_refill", py::arg("max_energy_j") = py::none(), py::arg("smooth_band_j") = 0.0,
+           py::arg("smooth_profile") = "cosine", py::arg("power_limit_w") = py::none(),
+           py::arg("refill_stop_j") = py::none(),
+           "Several named ports sharing one level: ports as the CLI's text ('arm:7@50,gripper:2') or a list of "
+           "(name, dofs[, power_limit_w]); the torque vector is the ports' slices in order. power_limit_w "
+           "bounds their sum.")
+      .def(
+          "gate",
+          [](const tank::MultiPortTank& t, const py::handle& w, const py::handle& qdot) {
+            bool limited = t.config().power_limit_w.has_value();
+            for (std::size_t p = 0; p < t.port_count(); ++p) limited = limited || t.port(p).power_limit_w;
+            return gated(t, limited, w, qdot);
+          },
+          py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
+      .def("update", &updated<tank::MultiPortTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
+           "Accounts one interval with w held constant, each port's slice in its own books and the tank's; "
+           "returns the net energy that left the tank [J]")
+      .def("update_with_displacement", &updated_with_displacement<tank::MultiPortTank>, py::arg("w"),
+           py::arg("displacement"))
+      .def_property_readonly("dofs", &tank::MultiPortTank::dofs, "the torque vector's size: the ports' dofs summed")
+      .def_property_readonly("port_names", [](const tank::MultiPortTank& t) {
+        std::vector<std::string> names;
+        for (std::size_t p = 0; p < t.port_count(); ++p) names.push_back(t.port(p).name);
+        return names;
+      })
+      .def_property_readonly("port_spent", [](const tank::MultiPortTank& t) {
+        py::dict spent;
+        for (std::size_t p = 0; p < t.port_count(); ++p) spent[py::str(t.port(p).name)] = t.port_spent(p);
+        return spent;
+      }, "ê of each port [J], by name: they add up to spent")
+      .def_property_readonly("ports", [](const tank::MultiPortTank& t) {
+        std::vector<tank::TankPort> ports;
+        for (std::size_t p = 0; p < t.port_count(); ++p) ports.push_back(t.port(p));
+        return tank::to_string(ports);
+      }, "the ports in the CLI's text form");
+  config_properties(multi_port_tank);
+
+  py::class_<tank::TaskEnergyEstimator>(m, "TaskEnergyEstimator")
+      .def(py::init<>())
+      .def("add_episode", &tank::TaskEnergyEstimator::add_episode, py::arg("energy_spent_j"))
+      .def_property_readonly("episodes", &tank::TaskEnergyEstimator::episodes)
+      .def_property_readonly("task_energy_j", &tank::TaskEnergyEstimator::task_energy_j)
+      .def_property_readonly("mean_j", &tank::TaskEnergyEstimator::mean_j)
+      .def_property_readonly("p95_j", &tank::TaskEnergyEstimator::p95_j);
+  m.def("initial_energy_above", &tank::initial_energy_above, py::arg("task_energy_j"), py::arg("relative_margin"),
+        "e* · (1 + margin): a tank initialised slightly above the task energy");
+}
+
+}  // namespace etank::python
