@@ -38,6 +38,10 @@ function(etank_library target)
     # 0.x: every minor version may change the ABI, so the SONAME carries major.minor.
     set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION}
                                                SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    # A shared library's exported functions are interposable by default, so GCC neither inlines one into
+    # another nor calls it directly (every call goes through the PLT): a multi-port tank's gate + update cost
+    # 810 instructions per tick that way (callgrind). Nothing of etank is meant to be interposed.
+    target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
   # The headers use C++20 (std::span): a consumer linking etank::<name> compiles with at least C++20.

@@ -100,7 +100,8 @@ double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) 
 EnergyTank::EnergyTank(const TankConfig& config)
     : config_(config),
       level_gate_(config.threshold_j, config.smooth_band_j, config.smooth_profile),
-      level_j_(config.initial_energy_j) {
+      level_j_(config.initial_energy_j),
+      band_offset_j_(level_gate_.band_offset(config.initial_energy_j)) {
   validate(config_);
 }
 
@@ -114,7 +115,7 @@ void require_finite_torque(std::span<const double> w) {
 }  // namespace
 
 double EnergyTank::gate_factor() const {
-  return level_gate_(level_j_);
+  return level_gate_(level_j_, band_offset_j_);
 }
 
 double EnergyTank::gate_factor(std::span<const double> w, std::span<const double> qdot) const {
@@ -183,20 +184,28 @@ double EnergyTank::update_with_displacement(std::span<const double> w, std::span
 
 double EnergyTank::account(double work_j) {
   if (work_j >= 0.0) {
+    // The band level (header), as its offset from the profile's origin: the exact level's offset before the
+    // interval (off the tick's chain) minus the outflow, before the books' round trip.
+    band_offset_j_ = level_gate_.band_offset(level_j_) - work_j;
     const double booked_j = books_.draw(work_j);
     level_j_ = config_.initial_energy_j + books_.change_j();
     return booked_j;
   }
   // Negative actuator work: what the refill rule accepts flows back into the tank.
   const double inflow_j = accepted_refill_j(config_, level_j_, -work_j);
-  if (inflow_j == 0.0) return 0.0;
+  if (inflow_j == 0.0) {
+    band_offset_j_ = level_gate_.band_offset(level_j_);
+    return 0.0;
+  }
   const double booked_j = books_.refill(inflow_j);
   level_j_ = config_.initial_energy_j + books_.change_j();
+  band_offset_j_ = level_gate_.band_offset(level_j_);
   return -booked_j;
 }
 
 void EnergyTank::reset() {
   level_j_ = config_.initial_energy_j;
+  band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();
 }
 

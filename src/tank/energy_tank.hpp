@@ -33,6 +33,18 @@
 //                   interval's start is below refill_stop_j and refused whole at or above it (the
 //                   σ-switch of tank-based UAV and QP controllers); what is accepted is then saturated at
 //                   e_max: inflow = min(offered, e_max − level), so the level never exceeds e_max.
+//   band level      inside a band σ changes every tick, so its input is on the tick's dependency chain
+//                   level → σ → w̄ → wᵀΔq → level. The exact level comes out of the books' 128-bit integers
+//                   (a conversion each way, ≈ 25 cycles); the band's profile therefore reads a level tracked
+//                   in double beside the books: the exact level's offset from the profile's origin at the
+//                   interval's start minus the interval's outflow, one subtraction on the chain (after a
+//                   refill, the exact level's offset). It is within 3 ulp of the largest of the levels
+//                   before and after the interval and ε + b, plus 2⁻⁶⁴ J, of level() (roundings of the level,
+//                   the origin, the two subtractions, and the quantum the books round the outflow up to), and
+//                   is re-anchored to the books every interval, so the difference never accumulates. The
+//                   band's ends — σ = 0 at level <= ε, σ = 1 at level >= ε + b — are decided on the exact
+//                   level (a predicted branch, off that chain): zero torque after depletion and b = 0 as the
+//                   hard switch hold exactly as before.
 // Several ports sharing one level: tank/multi_port_tank.hpp.
 #include <optional>
 #include <span>
@@ -100,7 +112,8 @@ class EnergyTank {
   /// active, non-finite q̇ (w_bar untouched).
   bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
 
-  /// σ(e) of the current level, in [0, 1] (no power limit). Never throws.
+  /// σ(e) of the current level, in [0, 1] (no power limit); inside a band, of the band level (header).
+  /// Never throws.
   /// For callers that scale something else than the torque itself (a controller's set-points, actuator
   /// controls).
   double gate_factor() const;
@@ -137,7 +150,8 @@ class EnergyTank {
   TankConfig config_;
   LevelGate level_gate_;
   EnergyBooks books_;
-  double level_j_;  // e0 + books_.change_j(), kept for the gate
+  double level_j_;       // e0 + books_.change_j(), kept for the gate's ends and depleted()
+  double band_offset_j_;  // the band level (header) minus the profile's origin (LevelGate::band_offset)
 };
 
 }  // namespace etank::tank

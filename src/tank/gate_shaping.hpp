@@ -23,6 +23,7 @@
 // destabilised mass–spring–damper).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <string_view>
 
@@ -39,24 +40,30 @@ GateProfile parse_gate_profile(std::string_view text);
 /// The cosine profile ½(1 − cos(π·depth)) for depth ∈ [0, 1], without a call to cos: with x = depth − ½ it is
 /// ½ + ½ sin(πx) = ½ + x·Q(x²), Q a degree-7 polynomial (Chebyshev interpolation of ½ sin(πx)/x on
 /// x² ∈ [0, ¼]: its own error is below 9e-17; the constant term is the double nearest π/2, one unit above the
-/// interpolant's, which makes the ends exact: 0 at depth 0, 1 at depth 1) evaluated by Estrin's scheme, so
-/// its latency is three multiply-adds deep rather than Horner's seven: the profile sits on the level → σ →
-/// torque → books → level chain of every tick inside the band. Measured: within 3.6e-16 of ½(1 − cos(π·depth))
-/// over [0, 1] (a long-double reference on 2²⁰ + 1 points, tests/tank/tank_variants_test.cpp; the std::cos
-/// formula is within 2.2e-16 of it), non-decreasing there, exactly ½ at depth ½; it differs from the std::cos
-/// formula of issue 18's first version in the last bits only. Pure, never throws.
-inline double cosine_band_profile(double depth) {
+/// interpolant's, which makes the ends exact: 0 at depth 0, 1 at depth 1) evaluated by Estrin's scheme with x
+/// multiplied in at the leaves, so that its latency is three multiply-adds deep rather than Horner's seven
+/// and no product waits for the whole of Q: the profile sits on the level → σ → torque → books → level chain
+/// of every tick inside the band. Measured: within 3.2e-16 of ½(1 − cos(π·depth)) over [0, 1] (a long-double
+/// reference on 2²⁰ + 1 points, tests/tank/tank_variants_test.cpp; the std::cos formula is within 2.2e-16
+/// of it), non-decreasing there, exactly ½ at depth ½; it differs from the std::cos formula of issue 18's
+/// first version in the last bits only. This form takes x itself; outside [−½, ½] (a level a few ulps outside
+/// the band) it is the nearer end, 0 below and 1 above. Pure, never throws.
+inline double cosine_band_profile_centered(double x) {
   constexpr double c0 = 0x1.921fb54442d18p+0, c1 = -0x1.4abbce625bd83p+1, c2 = 0x1.466bc677522bdp+0,
                    c3 = -0x1.32d2cce1ea145p-2, c4 = 0x1.5078327046959p-5, c5 = -0x1.e30631bdf732dp-9,
                    c6 = 0x1.e89f6fe44fe7bp-13, c7 = -0x1.62903d02bb153p-17;
-  const double x = depth - 0.5;
-  const double t = x * x;
+  // x² clamped at ¼: |x| > ½ gives ½ + x·Q(¼) = ½ + x, which the final clamp takes to the nearer end.
+  const double t = std::min(x * x, 0.25);
   const double t2 = t * t;
   const double t4 = t2 * t2;
-  const double q = ((c0 + c1 * t) + (c2 + c3 * t) * t2) + ((c4 + c5 * t) + (c6 + c7 * t) * t2) * t4;
+  const double low = x * (c0 + c1 * t) + (x * t2) * (c2 + c3 * t);
+  const double high = (x * t4) * ((c4 + c5 * t) + (c6 + c7 * t) * t2);
   // Near the ends ½ ± x·Q cancels to a few units of 2⁻⁵³: the clamp keeps σ in [0, 1].
-  return std::clamp(0.5 + x * q, 0.0, 1.0);
+  return std::clamp(0.5 + (low + high), 0.0, 1.0);
 }
+
+/// The same of the depth ∈ [0, 1].
+inline double cosine_band_profile(double depth) { return cosine_band_profile_centered(depth - 0.5); }
 
 /// The band's interior: depth = (e − ε)/b ∈ (0, 1) → σ ∈ [0, 1]. Pure, never throws. Inline: it is on every
 /// torque-loop tick inside the band.
@@ -77,19 +84,34 @@ class LevelGate {
   LevelGate(double threshold_j, double band_j, GateProfile profile)
       : threshold_j_(threshold_j),
         top_j_(threshold_j + band_j),
-        inverse_band_per_j_(band_j > 0.0 ? 1.0 / band_j : 0.0),
+        origin_j_(profile == GateProfile::cosine ? threshold_j + 0.5 * band_j : threshold_j),
+        // Capped: a subnormal b would make 1/b infinite, and 0·∞ a NaN at the band's edge.
+        inverse_band_per_j_(band_j > 0.0 ? std::min(1.0 / band_j, std::numeric_limits<double>::max()) : 0.0),
         profile_(profile) {}
   /// σ(level_j) ∈ [0, 1].
-  double operator()(double level_j) const {
+  double operator()(double level_j) const { return (*this)(level_j, band_offset(level_j)); }
+  /// σ ∈ [0, 1] with the band's ends decided on level_j and the profile inside the band evaluated at
+  /// band_offset_j, the offset from the profile's origin of a level tracked within a few units in the last
+  /// place of level_j (EnergyTank says why): 0 once level_j <= ε and 1 at or above ε + b whatever
+  /// band_offset_j is, so b = 0 is the hard switch on level_j exactly. With band_offset_j ==
+  /// band_offset(level_j) it is σ(level_j).
+  double operator()(double level_j, double band_offset_j) const {
     if (level_j <= threshold_j_) return 0.0;
     if (level_j >= top_j_) return 1.0;  // b = 0: every level above ε
-    // min: a subnormal b would make 1/b infinite.
-    return band_profile(std::min(1.0, (level_j - threshold_j_) * inverse_band_per_j_), profile_);
+    // The offset may sit a few ulps outside the band: each profile reads it as the nearer end.
+    const double scaled = band_offset_j * inverse_band_per_j_;  // the cosine's x = depth − ½, or the depth
+    if (profile_ == GateProfile::cosine) return cosine_band_profile_centered(scaled);
+    return std::clamp(scaled, 0.0, 1.0);
   }
+  /// level_j − the profile's origin [J]: the band's middle ε + b/2 for the cosine (whose polynomial is in
+  /// depth − ½), ε for the linear profile. A tank computes the offset of its level before an interval off
+  /// the tick's dependency chain and subtracts the interval's outflow from it: one subtraction on the chain.
+  double band_offset(double level_j) const { return level_j - origin_j_; }
 
  private:
   double threshold_j_;
   double top_j_;
+  double origin_j_;  // see band_offset()
   double inverse_band_per_j_;
   GateProfile profile_;
 };

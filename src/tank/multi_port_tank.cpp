@@ -20,7 +20,8 @@ double work(std::span<const double> w, std::span<const double> dq) { return dot_
 MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports)
     : config_(shared),
       level_gate_(shared.threshold_j, shared.smooth_band_j, shared.smooth_profile),
-      level_j_(shared.initial_energy_j) {
+      level_j_(shared.initial_energy_j),
+      band_offset_j_(level_gate_.band_offset(shared.initial_energy_j)) {
   validate(config_);
   try {
     validate_ports(ports);
@@ -53,15 +54,13 @@ std::size_t MultiPortTank::port_index(std::string_view name) const {
   fail("multi-port tank: no port '" + std::string(name) + "' (ports: " + known + ")");
 }
 
-void MultiPortTank::require_dofs(std::size_t size, const char* what) const {
-  if (size != dofs_) {
-    fail(std::string("multi-port tank: ") + what + " has " + std::to_string(size) + " entries, the ports have " +
-         std::to_string(dofs_));
-  }
+void MultiPortTank::refuse_dofs(std::size_t size, const char* what) const {
+  fail(std::string("multi-port tank: ") + what + " has " + std::to_string(size) + " entries, the ports have " +
+       std::to_string(dofs_));
 }
 
 double MultiPortTank::gate_factor() const {
-  return level_gate_(level_j_);
+  return level_gate_(level_j_, band_offset_j_);
 }
 
 bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) const {
@@ -84,7 +83,7 @@ double MultiPortTank::port_factor(const Port& port, double level_factor, std::sp
                                   std::span<const double> qdot, double& power_w,
                                   double& predicted_power_w) const {
   // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it.
-  power_w = dot(w.subspan(port.first, port.config.dofs), qdot.subspan(port.first, port.config.dofs));
+  power_w = dot(slice(w, port), slice(qdot, port));
   const double factor = port.limit_w && level_factor > 0.0
                             ? power_limited_factor(level_factor, power_w, *port.limit_w)
                             : level_factor;
@@ -92,7 +91,7 @@ double MultiPortTank::port_factor(const Port& port, double level_factor, std::sp
   return factor;
 }
 
-void MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
+double MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
   require_dofs(w.size(), "torque");
   require_dofs(qdot.size(), "joint velocity");
   const double level_factor = gate_factor();
@@ -116,20 +115,18 @@ void MultiPortTank::compute_factors(std::span<const double> w, std::span<const d
     }
     fail("multi-port tank: predicted power overflows");
   }
-  if (total_limit_w_ && total_power_w > *total_limit_w_) {
-    const double total_share = *total_limit_w_ / total_power_w;
-    for (const auto& port : ports_) port.factor *= total_share;
-  }
+  if (total_limit_w_ && total_power_w > *total_limit_w_) return *total_limit_w_ / total_power_w;
+  return 1.0;
 }
 
 bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
   require_dofs(w_bar.size(), "gated torque");
-  compute_factors(w, qdot);
+  const double total_share = compute_factors(w, qdot);
   bool passed = false;
   for (const auto& port : ports_) {
-    scale_torque(port.factor, w.subspan(port.first, port.config.dofs),
-                 w_bar.subspan(port.first, port.config.dofs));
-    passed = passed || port.factor > 0.0;
+    const double factor = port.factor * total_share;  // exact when there is no total limit (share 1)
+    scale_torque(factor, slice(w, port), slice(w_bar, port));
+    passed = passed || factor > 0.0;
   }
   return passed;
 }
@@ -137,11 +134,12 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot
 bool MultiPortTank::gate_factors(std::span<const double> w, std::span<const double> qdot,
                                  std::span<double> factor_per_dof) const {
   require_dofs(factor_per_dof.size(), "factor per dof");
-  compute_factors(w, qdot);
+  const double total_share = compute_factors(w, qdot);
   bool passed = false;
   for (const auto& port : ports_) {
-    for (std::size_t i = 0; i < port.config.dofs; ++i) factor_per_dof[port.first + i] = port.factor;
-    passed = passed || port.factor > 0.0;
+    const double factor = port.factor * total_share;  // as gate() applies it
+    for (std::size_t i = 0; i < port.config.dofs; ++i) factor_per_dof[port.first + i] = factor;
+    passed = passed || factor > 0.0;
   }
   return passed;
 }
@@ -150,11 +148,11 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   require_dofs(w.size(), "torque");
   require_dofs(displacement.size(), "displacement");
   double net_j = 0.0;
+  double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
   double offered_j = 0.0;
   // Outflows first, port by port.
   for (auto& port : ports_) {
-    const double work_j = work(w.subspan(port.first, port.config.dofs),
-                               displacement.subspan(port.first, port.config.dofs));
+    const double work_j = work(slice(w, port), slice(displacement, port));
     if (!std::isfinite(work_j)) {
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
     }
@@ -163,18 +161,22 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
       const EnergyBooks::Booking booking = EnergyBooks::outflow(work_j);
       port.books.draw(booking);
       net_j += books_.draw(booking);
+      outflow_j += work_j;
     } else {
       offered_j -= work_j;
     }
   }
+  const double offset_before_j = level_gate_.band_offset(level_j_);
   level_j_ = config_.initial_energy_j + books_.change_j();
-  if (offered_j == 0.0) return net_j;
+  if (offered_j == 0.0) {
+    band_offset_j_ = offset_before_j - outflow_j;
+    return net_j;
+  }
   // Then what comes back: the shared rule decides on the total, credited in port order.
   double accepted_j = accepted_refill_j(config_, level_j_, offered_j);
   for (auto& port : ports_) {
     if (accepted_j <= 0.0) break;
-    const double work_j = work(w.subspan(port.first, port.config.dofs),
-                               displacement.subspan(port.first, port.config.dofs));
+    const double work_j = work(slice(w, port), slice(displacement, port));
     if (work_j >= 0.0) continue;
     const double inflow_j = std::min(-work_j, accepted_j);
     accepted_j -= inflow_j;
@@ -183,11 +185,13 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
     net_j -= books_.refill(booking);
   }
   level_j_ = config_.initial_energy_j + books_.change_j();
+  band_offset_j_ = level_gate_.band_offset(level_j_);
   return net_j;
 }
 
 void MultiPortTank::reset() {
   level_j_ = config_.initial_energy_j;
+  band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();
   for (auto& port : ports_) port.books.reset();
 }

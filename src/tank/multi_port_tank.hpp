@@ -12,7 +12,8 @@
 // work (more conservative than one port over all joints, still passive). With one port the tank is exactly
 // an EnergyTank of the same config.
 //
-// Gate: the shared level's σ(e) (smooth band or hard switch) applies to every port. Power limits: each port
+// Gate: the shared level's σ(e) (smooth band or hard switch) applies to every port; inside a band, of the
+// band level level_before − Σ outflows, as a single tank's (energy_tank.hpp). Power limits: each port
 // may have its own P_p (its factor chosen as a single tank's, tank/gate_shaping.hpp), and the shared config's
 // power_limit_w bounds the sum of the ports' predicted outflows Σ max(0, α_p T w_pᵀq̇_p): if that sum exceeds
 // P_max T, every port's factor is multiplied by the one ratio that brings it to P_max T. The bound stated in
@@ -88,14 +89,24 @@ class MultiPortTank {
                                     // of its own and the total
     std::size_t first = 0;  // index of its first entry in the torque vector
     EnergyBooks books;
-    mutable double factor = 0.0;  // gate's scratch between its two passes (no storage per call)
+    mutable double factor = 0.0;  // gate's scratch between its two passes: its own factor (no storage per call)
   };
   // α_p before the total limit; power_w = w_pᵀq̇_p and the predicted outflow max(0, α_p w_pᵀq̇_p) [W].
   double port_factor(const Port& port, double level_factor, std::span<const double> w,
                      std::span<const double> qdot, double& power_w, double& predicted_power_w) const;
-  void require_dofs(std::size_t size, const char* what) const;
-  // Sets every port's final factor (port limit, then the total's share) in Port::factor; checks w and q̇.
-  void compute_factors(std::span<const double> w, std::span<const double> qdot) const;
+  // Inline: three times per tick; the message is built out of line.
+  void require_dofs(std::size_t size, const char* what) const {
+    if (size != dofs_) [[unlikely]] refuse_dofs(size, what);
+  }
+  [[noreturn, gnu::cold]] void refuse_dofs(std::size_t size, const char* what) const;
+  // Sets every port's own factor (σ and its port limit) in Port::factor and returns the total limit's share
+  // (1 without one): a port's final factor is Port::factor · share. Checks w and q̇.
+  double compute_factors(std::span<const double> w, std::span<const double> qdot) const;
+  // A port's entries of a whole vector, whose size was checked once: no check per slice.
+  template <class T>
+  static std::span<T> slice(std::span<T> whole, const Port& port) {
+    return {whole.data() + port.first, port.config.dofs};
+  }
 
   TankConfig config_;
   LevelGate level_gate_;
@@ -104,6 +115,7 @@ class MultiPortTank {
   std::size_t dofs_ = 0;
   EnergyBooks books_;
   double level_j_;
+  double band_offset_j_;  // what a smooth band's profile reads (energy_tank.hpp: band level)
 };
 
 }  // namespace etank::tank

@@ -3,6 +3,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -201,6 +202,42 @@ RC_GTEST_PROP(TankVariantProperties, RefillStopAndEmaxHoldAndTheBooksStayExact, 
     RC_ASSERT(tank.level() <= 12.0 + 1e-12);
     const auto& books = tank.books();
     RC_ASSERT(books.change_quanta() + books.spent_quanta() - books.refilled_quanta() == 0);
+  }
+}
+
+// energy_tank.hpp, band level: inside a band the profile reads a level tracked in double, within 3 ulp of the
+// largest of the levels before and after the interval and ε + b, plus 2⁻⁶⁴ J, of the exact level, and
+// re-anchored to the books every interval. So over any trajectory (refills too) the factor lies between σ a
+// little below and a little above the exact level (σ is monotone); its ends are the exact level's own.
+// 1e-15: the depth's own roundings (1/b precomputed, the subtraction of ½), ≤ 3 ulps times σ' ≤ π/2.
+RC_GTEST_PROP(TankVariantProperties, InsideABandTheFactorReadsALevelWithinItsStatedBoundOfTheExactOne, ()) {
+  const int dofs = *rc::gen::inRange(1, 8);
+  const auto steps = *trajectory(dofs);
+  TankConfig config;
+  config.threshold_j = *rc::gen::element(0.0, 0.3, 1e3);
+  config.smooth_band_j = *rc::gen::element(0.5, 7.0, 1e-3, 40.0);
+  config.initial_energy_j = config.threshold_j + config.smooth_band_j * *rc::gen::element(0.5, 1.0, 3.0);
+  config.smooth_profile = *rc::gen::element(GateProfile::linear, GateProfile::cosine);
+  if (*rc::gen::arbitrary<bool>()) config.rule = UpdateRule::exact;
+  EnergyTank tank(config);
+  const double eps = config.threshold_j, band = config.smooth_band_j;
+  std::vector<double> gated(dofs);
+  double previous_level = tank.level();
+  for (const auto& step : steps) {
+    const double level = tank.level();
+    // 2⁻⁵⁰·x >= 4 ulp(x) >= 3 ulp(x) + margin; 2⁻⁶³ J >= 2⁻⁶⁴ J.
+    const double bound =
+        std::max({std::fabs(previous_level), std::fabs(level), eps + band}) * 0x1p-50 + 0x1p-63;
+    const double low = level_gate_factor(level - bound, eps, band, config.smooth_profile);
+    const double high = level_gate_factor(level + bound, eps, band, config.smooth_profile);
+    tank.gate(step.torque_nm, gated);
+    const double factor = tank.gate_factor();
+    RC_ASSERT(factor >= low - 1e-15);
+    RC_ASSERT(factor <= high + 1e-15);
+    if (level <= eps) RC_ASSERT(factor == 0.0);
+    if (level >= eps + band) RC_ASSERT(factor == 1.0);
+    previous_level = level;
+    tank.update_with_displacement(gated, step.displacement_rad);
   }
 }
 

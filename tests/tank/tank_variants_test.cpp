@@ -77,11 +77,36 @@ TEST(SmoothGate, TheCosinePolynomialIsWithinItsStatedBoundOfTheCosineOverTheWhol
     ASSERT_LE(sigma, 1.0);
     previous = sigma;
   }
-  EXPECT_LE(largest_error, 3.6e-16L);
+  EXPECT_LE(largest_error, 3.2e-16L);
   EXPECT_EQ(cosine_band_profile(0.0), 0.0);
   EXPECT_EQ(cosine_band_profile(0.5), 0.5);
   EXPECT_EQ(cosine_band_profile(1.0), 1.0);
   EXPECT_EQ(band_profile(0.3, GateProfile::cosine), cosine_band_profile(0.3));
+}
+
+// The band level (energy_tank.hpp) is re-anchored to the exact books every interval, so its difference from
+// the level does not grow with the number of ticks: 10⁶ irregular outflows inside a wide band at e0 = 1e6 J (the
+// bench's case), each tick's factor within σ's slope times the stated 3 ulp(ε + b) + 2⁻⁶⁴ J of σ(level).
+TEST(SmoothGate, TheBandLevelDoesNotDriftFromTheExactLevelOverAMillionTicks) {
+  for (GateProfile profile : {GateProfile::linear, GateProfile::cosine}) {
+    const TankConfig config = banded(1e6, 9e5, 2e5, profile);
+    EnergyTank tank(config);
+    const double slope_per_j = profile == GateProfile::linear ? 1.0 / 2e5 : std::numbers::pi / 2.0 / 2e5;
+    double largest_difference = 0.0;
+    for (int k = 0; k < 1'000'000; ++k) {
+      const double w[2] = {1.0 + 1e-3 * (k % 7), 0.3}, dq[2] = {0.01 + 1e-9 * (k % 13), 1e-4 / 3.0};
+      double w_bar[2];
+      tank.gate(w, w_bar);
+      const double difference =
+          std::fabs(tank.gate_factor() - level_gate_factor(tank.level(), 9e5, 2e5, profile));
+      largest_difference = std::max(largest_difference, difference);
+      tank.update_with_displacement(w_bar, dq);
+    }
+    ASSERT_GT(tank.level(), 9e5 + 1e4) << "the case must stay inside the band";
+    ASSERT_LT(tank.level(), 1e6 - 1e3) << "and must have moved through it";
+    // ε + b = 1.1e6 J: ulp 2⁻³²; 1e-15 for the depth's own roundings (as the property test).
+    EXPECT_LE(largest_difference, slope_per_j * (3 * 0x1p-32 + 0x1p-64) + 1e-15) << to_string(profile);
+  }
 }
 
 TEST(PowerLimit, ScalesTheTorqueSoThatThePredictedPowerIsTheLimit) {
