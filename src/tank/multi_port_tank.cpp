@@ -147,25 +147,33 @@ bool MultiPortTank::gate_factors(std::span<const double> w, std::span<const doub
 double MultiPortTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
   require_dofs(w.size(), "torque");
   require_dofs(displacement.size(), "displacement");
-  double net_j = 0.0;
-  double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
+  // Every port's work and outflow booking before anything is booked: a non-finite or absurd work leaves the
+  // tank unchanged.
   double offered_j = 0.0;
-  // Outflows first, port by port.
   for (auto& port : ports_) {
-    const double work_j = work(slice(w, port), slice(displacement, port));
-    if (!std::isfinite(work_j)) {
+    port.work_j = work(slice(w, port), slice(displacement, port));
+    if (!std::isfinite(port.work_j)) {
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
     }
-    if (work_j >= 0.0) {
-      // One conversion booked twice: the ports' books add up to the tank's exactly.
-      const EnergyBooks::Booking booking = EnergyBooks::outflow(work_j);
-      port.books.draw(booking);
-      net_j += books_.draw(booking);
-      outflow_j += work_j;
+    if (port.work_j >= 0.0) {
+      port.outflow = EnergyBooks::outflow(port.work_j);
     } else {
-      offered_j -= work_j;
+      offered_j -= port.work_j;
     }
   }
+  // Outflows: one conversion booked in the port's books, and their sum in the tank's once, so that the
+  // ports' books add up to the tank's exactly.
+  EnergyBooks::Booking drawn{0, 0.0};
+  double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
+  for (auto& port : ports_) {
+    if (port.work_j < 0.0) continue;
+    port.books.draw(port.outflow);
+    drawn.quanta += port.outflow.quanta;
+    drawn.joules += port.outflow.joules;
+    outflow_j += port.work_j;
+  }
+  books_.draw(drawn);
+  double net_j = drawn.joules;
   const double offset_before_j = level_gate_.band_offset(level_j_);
   level_j_ = config_.initial_energy_j + books_.change_j();
   if (offered_j == 0.0) {
@@ -176,9 +184,8 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   double accepted_j = accepted_refill_j(config_, level_j_, offered_j);
   for (auto& port : ports_) {
     if (accepted_j <= 0.0) break;
-    const double work_j = work(slice(w, port), slice(displacement, port));
-    if (work_j >= 0.0) continue;
-    const double inflow_j = std::min(-work_j, accepted_j);
+    if (port.work_j >= 0.0) continue;
+    const double inflow_j = std::min(-port.work_j, accepted_j);
     accepted_j -= inflow_j;
     const EnergyBooks::Booking booking = EnergyBooks::inflow(inflow_j);
     port.books.refill(booking);

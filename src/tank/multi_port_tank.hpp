@@ -90,6 +90,8 @@ class MultiPortTank {
     std::size_t first = 0;  // index of its first entry in the torque vector
     EnergyBooks books;
     mutable double factor = 0.0;  // gate's scratch between its two passes: its own factor (no storage per call)
+    double work_j = 0.0;           // update's scratch between its passes: this interval's w_pᵀΔq_p [J]
+    EnergyBooks::Booking outflow{0, 0.0};  // and its outflow's booking (when work_j >= 0)
   };
   // α_p before the total limit; power_w = w_pᵀq̇_p and the predicted outflow max(0, α_p w_pᵀq̇_p) [W].
   double port_factor(const Port& port, double level_factor, std::span<const double> w,

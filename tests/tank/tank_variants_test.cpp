@@ -319,6 +319,28 @@ TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsRefusedEvenWhenNoLimitWouldLookAt
   EXPECT_EQ(w_bar[0], 7.0) << "nothing written on refusal";
 }
 
+// A later port's bad work must not leave an earlier port's outflow booked (it once did: the arm's draw was in
+// its books and the tank's, the level not updated, when the gripper's work turned out NaN).
+TEST(MultiPortTank, ANonFiniteWorkInAnyPortLeavesEveryBookAndTheLevelUnchanged) {
+  TankConfig shared;
+  shared.initial_energy_j = 10.0;
+  MultiPortTank tank(shared, {{"arm", 1, std::nullopt}, {"gripper", 1, std::nullopt}});
+  const double w[2] = {2.0, 1.0}, dq[2] = {0.25, 0.5};
+  tank.update_with_displacement(w, dq);  // 0.5 J + 0.5 J
+  const EnergyBooks before = tank.books(), arm_before = tank.port_books(0);
+  const double level_before = tank.level();
+  for (const double bad : {NAN, INFINITY}) {
+    const double bad_dq[2] = {0.25, bad};
+    EXPECT_THROW(tank.update_with_displacement(w, bad_dq), std::invalid_argument);
+    EXPECT_EQ(tank.level(), level_before);
+    EXPECT_EQ(tank.level(), shared.initial_energy_j + tank.level_change_j());
+    EXPECT_TRUE(tank.books().spent_quanta() == before.spent_quanta());
+    EXPECT_TRUE(tank.books().change_quanta() == before.change_quanta());
+    EXPECT_TRUE(tank.port_books(0).spent_quanta() == arm_before.spent_quanta()) << "the arm came first";
+  }
+  EXPECT_EQ(tank.spent(), 1.0);
+}
+
 TEST(PowerLimit, AnInfiniteVelocityIsRefusedNotTurnedIntoAZeroFactor) {
   TankConfig config;
   config.initial_energy_j = 10.0;
