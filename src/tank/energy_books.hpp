@@ -54,6 +54,13 @@ class EnergyBooks {
     if (spent_ > kBookCapacity) overflow();
     return booking.joules;
   }
+  /// draw() for a book whose bookings are all booked, summed with others, in a larger book that has just
+  /// drawn this one and checked its capacity (a multi-port tank's port: its spent never exceeds the tank's),
+  /// so that this book cannot pass it: no check of its own, off the tick's dependency chain.
+  void draw_part(const Booking& booking) {
+    spent_ += booking.quanta;
+    change_ -= booking.quanta;
+  }
   double refill(const Booking& booking) {
     refilled_ += booking.quanta;
     change_ += booking.quanta;

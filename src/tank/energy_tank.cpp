@@ -127,7 +127,7 @@ double EnergyTank::gate_factor(std::span<const double> w, std::span<const double
   }
   // One pass for the power and the finiteness check: any NaN/Inf in w or q̇ makes wᵀq̇ non-finite
   // (inf·0 is NaN), so the entries are looked at one by one only on that rare path, to name the culprit.
-  const double power_w = dot_in_order(w, qdot);
+  const double power_w = dot_interleaved(w, qdot);
   if (!std::isfinite(power_w)) {
     require_finite(w, "torque");
     require_finite(qdot, "joint velocity");

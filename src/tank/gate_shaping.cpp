@@ -25,7 +25,7 @@ double level_gate_factor(double level_j, double threshold_j, double band_j, Gate
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
                             double max_power_w) {
   // wᵀq̇: the power the ungated torque would draw at the interval's start.
-  return power_limited_factor(level_factor, dot_in_order(w, qdot), max_power_w);
+  return power_limited_factor(level_factor, dot_interleaved(w, qdot), max_power_w);
 }
 
 }  // namespace etank::tank

@@ -128,24 +128,15 @@ inline double power_limited_factor(double level_factor, double power_w, double m
   return max_power_w / power_w;  // < level_factor, > 0
 }
 
-/// wᵀq̇ (or wᵀΔq) summed in index order. The sum starts from the first product rather than from 0.0: one
-/// addition fewer on the tick's critical path, and the same value except that an all-(−0) sum stays −0.0,
-/// which every caller treats as 0 (wᵀΔq >= 0 books 0 J either way). \pre b.size() >= a.size() (not checked).
-inline double dot_in_order(std::span<const double> a, std::span<const double> b) {
-  if (a.empty()) return 0.0;
-  double sum = a[0] * b[0];
-  for (std::size_t i = 1; i < a.size(); ++i) sum += a[i] * b[i];
-  return sum;
-}
-
 /// Σ product(i) over i < n in four interleaved partial sums: s_k = Σ_{i ≡ k (mod 4)} product(i) in index
 /// order, then (s₀ + s₁) + (s₂ + s₃); each s_k starts from its first term (no 0.0 + x). Up to 3 terms this
 /// is the plain index-order sum (a missing s_k adds nothing); from 4 on it rounds along another tree (the
 /// same error bound, n·2⁻⁵³·Σ|termᵢ|). Why: the actuator work sits on the tick's level → σ → w̄ → wᵀΔq →
-/// books → level chain inside a smooth band, and at 7 DoF this is 3 additions deep instead of 6 or 7
-/// (tank_bench). All of the tank's books take their work in this one order (EnergyTank::update and
-/// update_with_displacement, a multi-port tank's ports), so that one interval books the same quanta
-/// whichever call accounts it. product(i) must be pure.
+/// books → level chain inside a smooth band, and the power wᵀq̇ on the power limit's q̇ → α → w̄ → wᵀΔq
+/// chain; at 7 DoF each is 3 additions deep instead of 6 or 7 (tank_bench). All of the tank's books take
+/// their work in this one order (EnergyTank::update and update_with_displacement, a multi-port tank's
+/// ports), so that one interval books the same quanta whichever call accounts it, and every power limit
+/// its power (EnergyTank, each port), so that one port is an EnergyTank exactly. product(i) must be pure.
 template <class Product>
 inline double sum_interleaved(std::size_t n, Product product) {
   if (n < 4) {
@@ -168,7 +159,8 @@ inline double sum_interleaved(std::size_t n, Product product) {
   return (s0 + s1) + (s2 + s3);
 }
 
-/// aᵀb by sum_interleaved: the order of the tank's books (wᵀΔq). \pre b.size() >= a.size() (not checked).
+/// aᵀb by sum_interleaved: the order of the tank's books (wᵀΔq) and of its power limits (wᵀq̇).
+/// \pre b.size() >= a.size() (not checked).
 inline double dot_interleaved(std::span<const double> a, std::span<const double> b) {
   return sum_interleaved(a.size(), [a, b](std::size_t i) { return a[i] * b[i]; });
 }

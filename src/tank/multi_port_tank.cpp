@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -11,9 +12,8 @@ namespace {
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-double dot(std::span<const double> a, std::span<const double> b) { return dot_in_order(a, b); }
-// A port's work in the books' order: with one port, the same quanta as an EnergyTank.
-double work(std::span<const double> w, std::span<const double> dq) { return dot_interleaved(w, dq); }
+// w_pᵀq̇_p and w_pᵀΔq_p in the books' order: with one port, the same factor and quanta as an EnergyTank.
+double dot(std::span<const double> a, std::span<const double> b) { return dot_interleaved(a, b); }
 
 }  // namespace
 
@@ -28,20 +28,22 @@ MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> por
   } catch (const std::invalid_argument& error) {
     fail(std::string("multi-port tank: ") + error.what());
   }
-  total_limit_w_ = config_.power_limit_w;
   ports_.reserve(ports.size());
   for (auto& port : ports) {
     Port entry;
     entry.first = dofs_;
+    entry.dofs = port.dofs;
     dofs_ += port.dofs;
-    entry.limit_w = port.power_limit_w;
+    entry.limit_w = port.power_limit_w.value_or(kNoLimit);
     entry.config = std::move(port);
     ports_.push_back(std::move(entry));
   }
-  if (ports_.size() == 1 && total_limit_w_) {
-    Port& only = ports_.front();
-    only.limit_w = only.limit_w ? std::min(*only.limit_w, *total_limit_w_) : *total_limit_w_;
-    total_limit_w_.reset();
+  // One port applies the total as its own: the same factor as an EnergyTank's with the tighter limit.
+  const double total_limit_w = config_.power_limit_w.value_or(kNoLimit);
+  if (ports_.size() == 1) {
+    ports_.front().limit_w = std::min(ports_.front().limit_w, total_limit_w);
+  } else {
+    total_limit_w_ = total_limit_w;
   }
 }
 
@@ -79,35 +81,28 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) con
   return factor > 0.0;
 }
 
-double MultiPortTank::port_factor(const Port& port, double level_factor, std::span<const double> w,
-                                  std::span<const double> qdot, double& power_w,
-                                  double& predicted_power_w) const {
-  // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it.
-  power_w = dot(slice(w, port), slice(qdot, port));
-  const double factor = port.limit_w && level_factor > 0.0
-                            ? power_limited_factor(level_factor, power_w, *port.limit_w)
-                            : level_factor;
-  predicted_power_w = std::max(0.0, factor * power_w);
-  return factor;
-}
-
-double MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
+inline double MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
   require_dofs(w.size(), "torque");
   require_dofs(qdot.size(), "joint velocity");
   const double level_factor = gate_factor();
-  // Pass 1: the ports' own factors and the total outflow they predict; pass 2 applies the total's share.
-  // No storage per call.
-  double total_power_w = 0.0;
+  // Pass 1: the ports' own factors and the total outflow they predict; pass 2 (the caller) applies the
+  // total's share. No storage per call.
+  double predicted_w = 0.0;  // Σ min(max(0, σ w_pᵀq̇_p), P_p) [W] (header)
   // Σ w_pᵀq̇_p before any factor: NaN/Inf anywhere in w or q̇ makes it non-finite, while the predicted
   // outflows alone would hide a NaN (max(0, NaN) is 0) and let it through to w̄.
   double ungated_power_w = 0.0;
-  for (const auto& port : ports_) {
-    double power_w = 0.0, predicted_w = 0.0;
-    port.factor = port_factor(port, level_factor, w, qdot, power_w, predicted_w);
+  for (const Port& port : ports_) {
+    // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it. Without a limit (+inf) the
+    // factor is σ.
+    const double power_w = dot(slice(w, port), slice(qdot, port));
+    port.factor = power_limited_factor(level_factor, power_w, port.limit_w);
     ungated_power_w += power_w;
-    total_power_w += predicted_w;
+    // The port's predicted power σ w_pᵀq̇_p, or its limit P_p when that binds (what α_p w_pᵀq̇_p is, to the
+    // rounding of α_p), not α_p w_pᵀq̇_p itself: the total's division need not wait for the port's.
+    const double level_power_w = level_factor * power_w;
+    predicted_w += level_power_w <= port.limit_w ? std::max(0.0, level_power_w) : port.limit_w;
   }
-  if (!std::isfinite(ungated_power_w) || !std::isfinite(total_power_w)) {
+  if (!std::isfinite(ungated_power_w) || !std::isfinite(predicted_w)) [[unlikely]] {
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (!std::isfinite(w[i]) || !std::isfinite(qdot[i])) {
         fail("multi-port tank: torque or joint velocity [" + std::to_string(i) + "] is not finite");
@@ -115,8 +110,7 @@ double MultiPortTank::compute_factors(std::span<const double> w, std::span<const
     }
     fail("multi-port tank: predicted power overflows");
   }
-  if (total_limit_w_ && total_power_w > *total_limit_w_) return *total_limit_w_ / total_power_w;
-  return 1.0;
+  return predicted_w > total_limit_w_ ? total_limit_w_ / predicted_w : 1.0;
 }
 
 bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
@@ -148,31 +142,31 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   require_dofs(w.size(), "torque");
   require_dofs(displacement.size(), "displacement");
   // Every port's work and outflow booking before anything is booked: a non-finite or absurd work leaves the
-  // tank unchanged.
+  // tank unchanged. The outflows are converted once each: booked in the port's books, and their sum in the
+  // tank's once, so that the ports' books add up to the tank's exactly.
   double offered_j = 0.0;
-  for (auto& port : ports_) {
-    port.work_j = work(slice(w, port), slice(displacement, port));
-    if (!std::isfinite(port.work_j)) {
+  double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
+  EnergyBooks::Booking drawn{0, 0.0};
+  for (Port& port : ports_) {
+    const double work_j = dot(slice(w, port), slice(displacement, port));
+    port.work_j = work_j;
+    if (!(std::fabs(work_j) <= std::numeric_limits<double>::max())) [[unlikely]] {
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
     }
-    if (port.work_j >= 0.0) {
-      port.outflow = EnergyBooks::outflow(port.work_j);
+    if (work_j >= 0.0) {
+      port.outflow = EnergyBooks::outflow(work_j);
+      drawn.quanta += port.outflow.quanta;
+      drawn.joules += port.outflow.joules;
+      outflow_j += work_j;
     } else {
-      offered_j -= port.work_j;
+      port.outflow = {0, 0.0};
+      offered_j -= work_j;
     }
   }
-  // Outflows: one conversion booked in the port's books, and their sum in the tank's once, so that the
-  // ports' books add up to the tank's exactly.
-  EnergyBooks::Booking drawn{0, 0.0};
-  double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
-  for (auto& port : ports_) {
-    if (port.work_j < 0.0) continue;
-    port.books.draw(port.outflow);
-    drawn.quanta += port.outflow.quanta;
-    drawn.joules += port.outflow.joules;
-    outflow_j += port.work_j;
-  }
+  // The tank's books first: they check the capacity for every port's (each port's spent is a part of the
+  // tank's), and the level does not wait for the ports' books.
   books_.draw(drawn);
+  for (Port& port : ports_) port.books.draw_part(port.outflow);  // a port offering energy draws 0
   double net_j = drawn.joules;
   const double offset_before_j = level_gate_.band_offset(level_j_);
   level_j_ = config_.initial_energy_j + books_.change_j();

@@ -15,13 +15,15 @@
 // Gate: the shared level's σ(e) (smooth band or hard switch) applies to every port; inside a band, of the
 // band level level_before − Σ outflows, as a single tank's (energy_tank.hpp). Power limits: each port
 // may have its own P_p (its factor chosen as a single tank's, tank/gate_shaping.hpp), and the shared config's
-// power_limit_w bounds the sum of the ports' predicted outflows Σ max(0, α_p T w_pᵀq̇_p): if that sum exceeds
-// P_max T, every port's factor is multiplied by the one ratio that brings it to P_max T. The bound stated in
-// gate_shaping.hpp holds for each port and for the sum.
+// power_limit_w bounds the sum of the ports' predicted outflows Σ min(max(0, σ T w_pᵀq̇_p), P_p T) — each
+// port's α_p T w_pᵀq̇_p, up to the rounding of α_p, taken in this form so that the total's division does not
+// wait for the ports': if that sum exceeds P_max T, every port's factor is multiplied by the one ratio that
+// brings it to P_max T. The bound stated in gate_shaping.hpp holds for each port and for the sum.
 //
 // Books are exact (tank/energy_books.hpp): the ports' books add up to the tank's to the quantum. Nothing
 // allocates after construction.
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -83,19 +85,19 @@ class MultiPortTank {
   void reset();
 
  private:
+  // The tick's fields first: gate and update read them for every port, the name and the books less often.
   struct Port {
-    TankPort config;
-    std::optional<double> limit_w;  // the limit its factor applies: its own, or with one port the tighter
-                                    // of its own and the total
     std::size_t first = 0;  // index of its first entry in the torque vector
-    EnergyBooks books;
+    std::size_t dofs = 0;
+    double limit_w = kNoLimit;  // the limit its factor applies: its own, or with one port the tighter of its
+                                // own and the total; +inf without one (the factor is then σ, no branch)
     mutable double factor = 0.0;  // gate's scratch between its two passes: its own factor (no storage per call)
-    double work_j = 0.0;           // update's scratch between its passes: this interval's w_pᵀΔq_p [J]
-    EnergyBooks::Booking outflow{0, 0.0};  // and its outflow's booking (when work_j >= 0)
+    double work_j = 0.0;          // update's scratch between its passes: this interval's w_pᵀΔq_p [J]
+    EnergyBooks::Booking outflow{0, 0.0};  // and its outflow's booking (0 when it offers energy back)
+    EnergyBooks books;
+    TankPort config;
   };
-  // α_p before the total limit; power_w = w_pᵀq̇_p and the predicted outflow max(0, α_p w_pᵀq̇_p) [W].
-  double port_factor(const Port& port, double level_factor, std::span<const double> w,
-                     std::span<const double> qdot, double& power_w, double& predicted_power_w) const;
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
   // Inline: three times per tick; the message is built out of line.
   void require_dofs(std::size_t size, const char* what) const {
     if (size != dofs_) [[unlikely]] refuse_dofs(size, what);
@@ -103,16 +105,18 @@ class MultiPortTank {
   [[noreturn, gnu::cold]] void refuse_dofs(std::size_t size, const char* what) const;
   // Sets every port's own factor (σ and its port limit) in Port::factor and returns the total limit's share
   // (1 without one): a port's final factor is Port::factor · share. Checks w and q̇.
-  double compute_factors(std::span<const double> w, std::span<const double> qdot) const;
+  // Inline into gate() and gate_factors(): one call fewer on every tick.
+  [[gnu::always_inline]] inline double compute_factors(std::span<const double> w,
+                                                     std::span<const double> qdot) const;
   // A port's entries of a whole vector, whose size was checked once: no check per slice.
   template <class T>
   static std::span<T> slice(std::span<T> whole, const Port& port) {
-    return {whole.data() + port.first, port.config.dofs};
+    return {whole.data() + port.first, port.dofs};
   }
 
   TankConfig config_;
   LevelGate level_gate_;
-  std::optional<double> total_limit_w_;  // config_.power_limit_w, unless one port applies it as its own
+  double total_limit_w_ = kNoLimit;  // config_.power_limit_w, unless one port applies it as its own
   std::vector<Port> ports_;
   std::size_t dofs_ = 0;
   EnergyBooks books_;

@@ -241,6 +241,19 @@ TEST(ExactBooks, EnergiesOfAQuarterMillijouleAndMoreAreBookedWithoutRounding) {
   EXPECT_EQ(big.spent_j(), 3e9 + 0.125);
 }
 
+// A multi-port tank books each port's outflow with draw_part, after the tank's books took their sum.
+TEST(ExactBooks, APartDrawnAfterItsWholeIsBookedAsADraw) {
+  const EnergyBooks::Booking part = EnergyBooks::outflow(0.3), tiny = EnergyBooks::outflow(1e-25);
+  EnergyBooks whole, port, plain;
+  whole.draw(EnergyBooks::Booking{part.quanta + tiny.quanta, part.joules + tiny.joules});
+  port.draw_part(part);
+  EXPECT_EQ(plain.draw(part), 0.3);
+  EXPECT_TRUE(port.spent_quanta() == plain.spent_quanta());
+  EXPECT_TRUE(port.change_quanta() == plain.change_quanta());
+  EXPECT_TRUE(port.change_quanta() + port.spent_quanta() - port.refilled_quanta() == 0);
+  EXPECT_TRUE(whole.spent_quanta() - port.spent_quanta() == tiny.quanta);
+}
+
 TEST(MultiPortTank, PortsShareOneLevelAndKeepTheirOwnBooks) {
   TankConfig shared;
   shared.initial_energy_j = 10.0;
