@@ -3,6 +3,7 @@
 // the bands, inside the band (the profile is evaluated every tick) — a huge e0 with ε just below it.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <vector>
 
 #include "tank/energy_tank.hpp"
@@ -88,11 +89,17 @@ void BM_TankVariant_TwoPorts(benchmark::State& state) {  // arm (DoF − 1) + gr
   etank::tank::MultiPortTank tank(config, {{"arm", dofs - 1, 1e-3}, {"gripper", 1, 1e-3}});
   run(state, tank, true);
 }
+void BM_TankVariant_TwoPortsNoLimit(benchmark::State& state) {  // the same ports, no power limit at all
+  const auto dofs = static_cast<std::size_t>(state.range(0));
+  etank::tank::MultiPortTank tank(paper(), {{"arm", dofs - 1, std::nullopt}, {"gripper", 1, std::nullopt}});
+  run(state, tank, false);
+}
 BENCHMARK(BM_TankVariant_HardGate)->Arg(7);
 BENCHMARK(BM_TankVariant_LinearBand)->Arg(7);
 BENCHMARK(BM_TankVariant_CosineBand)->Arg(7);
 BENCHMARK(BM_TankVariant_PowerLimit)->Arg(7);
 BENCHMARK(BM_TankVariant_RefillStop)->Arg(7);
 BENCHMARK(BM_TankVariant_TwoPorts)->Arg(7);
+BENCHMARK(BM_TankVariant_TwoPortsNoLimit)->Arg(7);
 
 }  // namespace

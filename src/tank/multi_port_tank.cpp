@@ -38,6 +38,8 @@ MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> por
     entry.config = std::move(port);
     ports_.push_back(std::move(entry));
   }
+  limited_ = config_.power_limit_w.has_value();
+  for (const Port& port : ports_) limited_ = limited_ || port.config.power_limit_w.has_value();
   // One port applies the total as its own: the same factor as an EnergyTank's with the tighter limit.
   const double total_limit_w = config_.power_limit_w.value_or(kNoLimit);
   if (ports_.size() == 1) {
@@ -66,15 +68,19 @@ double MultiPortTank::gate_factor() const {
 }
 
 bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) const {
-  bool limited = config_.power_limit_w.has_value();
-  for (const auto& port : ports_) limited = limited || port.config.power_limit_w.has_value();
-  if (limited) {
+  if (limited_) {
     throw std::logic_error("multi-port tank: a power limit needs the joint velocity: call gate(w, qdot, w_bar)");
   }
   require_dofs(w.size(), "torque");
   require_dofs(w_bar.size(), "gated torque");
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (!std::isfinite(w[i])) fail("multi-port tank: torque[" + std::to_string(i) + "] is not finite");
+  // One pass: w·0 is 0 for finite w and NaN otherwise; the entries are looked at one by one only on that
+  // rare path, to name the culprit.
+  double poison = 0.0;
+  for (double value : w) poison += value * 0.0;
+  if (poison != 0.0) [[unlikely]] {
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (!std::isfinite(w[i])) fail("multi-port tank: torque[" + std::to_string(i) + "] is not finite");
+    }
   }
   const double factor = gate_factor();
   scale_torque(factor, w, w_bar);

@@ -117,6 +117,7 @@ class MultiPortTank {
   TankConfig config_;
   LevelGate level_gate_;
   double total_limit_w_ = kNoLimit;  // config_.power_limit_w, unless one port applies it as its own
+  bool limited_ = false;             // any power limit, the total's or a port's: gate() needs q̇
   std::vector<Port> ports_;
   std::size_t dofs_ = 0;
   EnergyBooks books_;
