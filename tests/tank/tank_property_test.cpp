@@ -311,7 +311,7 @@ RC_GTEST_PROP(TankVariantProperties, AConfiguredOnePortTankIsThePlainTankBitForB
   }
 }
 
-RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortIsBounded, ()) {
+RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortAndTheTotalAreBounded, ()) {
   const int ports = *rc::gen::inRange(1, 4);
   const int dofs_per_port = *rc::gen::inRange(1, 4);
   TankConfig shared = *variant_config();
@@ -327,6 +327,7 @@ RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortIsBou
   bool was_depleted = false;
   for (const auto& step : steps) {
     const double level_before = tank.level();
+    const double spent_before = tank.spent();
     std::vector<double> port_spent_before(ports);
     for (int p = 0; p < ports; ++p) port_spent_before[p] = tank.port_spent(p);
     tank.gate(step.torque_nm, step.velocity_rad_s, gated);
@@ -347,6 +348,10 @@ RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortIsBou
       }
     }
     RC_ASSERT(port_sum == tank.books().spent_quanta());
+    if (shared.power_limit_w) {  // the total's bound, over all ports: Σ_p ‖w̄_p‖‖d_p‖ <= ‖w̄‖‖d‖
+      const double bound = *shared.power_limit_w * kInterval + norm(gated) * norm(step.deviation_rad);
+      RC_ASSERT(tank.spent() - spent_before <= bound * (1.0 + 1e-9) + 1e-12);
+    }
     const auto& books = tank.books();
     RC_ASSERT(books.change_quanta() + books.spent_quanta() - books.refilled_quanta() == 0);
     was_depleted = was_depleted || tank.depleted();
