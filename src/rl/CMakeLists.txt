@@ -21,6 +21,7 @@ add_library(etank_rl
   torchscript.cpp
   sac_policy.cpp
   trainer.cpp
+  epoch_stats.cpp
   loop_state.cpp
   policy_evaluation.cpp
   run_files.cpp

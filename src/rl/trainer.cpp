@@ -15,6 +15,7 @@
 #include "rl/agent.hpp"
 #include "rl/checkpoint.hpp"
 #include "rl/divergence_guard.hpp"
+#include "rl/epoch_stats.hpp"
 #include "rl/loop_state.hpp"
 #include "rl/policy_evaluation.hpp"
 #include "rl/replay_buffer.hpp"
@@ -27,16 +28,6 @@ using nlohmann::json;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// What one epoch adds up to (one progress.csv row).
-struct EpochStats {
-  double epoch_return = 0.0, energy_spent_j = 0.0;
-  double episode_return_sum = 0.0, episode_energy_sum_j = 0.0, episode_energy_max_j = kNaN;
-  int episodes = 0, depletions = 0, updates = 0;
-  double alpha_sum = 0.0, actor_loss_sum = 0.0, critic_loss_sum = 0.0;
-  std::vector<double> port_energy_spent_j;  // per named port of the tank, in its order
-  static double mean_or_nan(double sum, int count) { return count > 0 ? sum / count : kNaN; }
-};
 
 // The training episode in progress.
 struct Episode {
@@ -197,8 +188,7 @@ void Training::start_episode() {
 }
 
 void Training::start_epoch_stats() {
-  epoch_ = EpochStats{};
-  epoch_.port_energy_spent_j.assign(port_names_.size(), 0.0);
+  epoch_ = EpochStats(port_names_.size());
 }
 
 // Each port's share of this step: the increase of its cumulated ê since the previous step of the episode.
@@ -263,12 +253,7 @@ void Training::collect_step(int step_in_rollout) {
     epoch_.depletions += 1;
   }
   if (episode_over) {
-    epoch_.episodes += 1;
-    epoch_.episode_return_sum += episode_.episode_return;
-    epoch_.episode_energy_sum_j += result.info.energy_spent_j;
-    epoch_.episode_energy_max_j = std::isnan(epoch_.episode_energy_max_j)
-                                      ? result.info.energy_spent_j
-                                      : std::max(epoch_.episode_energy_max_j, result.info.energy_spent_j);
+    epoch_.end_episode(episode_.episode_return, result.info.energy_spent_j);
     episode_.running = false;
   }
   observation_.swap(next_observation_);
@@ -316,18 +301,8 @@ void Training::end_epoch() {
   row.grad_steps = state_.grad_steps;
   row.wall_s = state_.wall_s;
   row.steps_per_s = epoch_wall_s > 0.0 ? schedule_.training_episode_steps / epoch_wall_s : kNaN;
-  row.epoch_return = epoch_.epoch_return;
-  row.episodes = epoch_.episodes;
-  row.mean_episode_return = EpochStats::mean_or_nan(epoch_.episode_return_sum, epoch_.episodes);
-  row.epoch_energy_spent_j = epoch_.energy_spent_j;
-  row.mean_episode_energy_j = EpochStats::mean_or_nan(epoch_.episode_energy_sum_j, epoch_.episodes);
-  row.max_episode_energy_j = epoch_.episode_energy_max_j;
-  row.depletions = epoch_.depletions;
-  row.alpha = EpochStats::mean_or_nan(epoch_.alpha_sum, epoch_.updates);
-  row.actor_loss = EpochStats::mean_or_nan(epoch_.actor_loss_sum, epoch_.updates);
-  row.critic_loss = EpochStats::mean_or_nan(epoch_.critic_loss_sum, epoch_.updates);
+  epoch_.fill(row);
   row.eval_return = eval_return;
-  row.port_energy_spent_j = epoch_.port_energy_spent_j;
   progress_rows_.push_back(progress_row_text(row));
   write_progress(options_.run_dir, progress_rows_, port_names_);
 

@@ -4,7 +4,8 @@ add_library(etank_sim
   model.cpp
   transducer.cpp
   joint_velocity_transducer.cpp
-  mujoco_env.cpp)
+  mujoco_env.cpp
+  mujoco_env_checks.cpp)
 # The installed assets are found relative to the installed library; the source tree's are the build tree's.
 # On model.cpp alone: an absolute path on a file's command line makes it a ccache miss in every other checkout.
 set_source_files_properties(model.cpp PROPERTIES COMPILE_DEFINITIONS
