@@ -107,10 +107,7 @@ EnergyTank::EnergyTank(const TankConfig& config)
 
 namespace {
 void require_finite_torque(std::span<const double> w) {
-  // One pass: w·0 is 0 for finite w and NaN otherwise, so a single check at the end finds any bad entry.
-  double poison = 0.0;
-  for (double value : w) poison += value * 0.0;
-  if (poison != 0.0) require_finite(w, "torque");  // names the culprit
+  if (!all_finite(w)) require_finite(w, "torque");  // names the culprit
 }
 }  // namespace
 

@@ -165,6 +165,14 @@ inline double dot_interleaved(std::span<const double> a, std::span<const double>
   return sum_interleaved(a.size(), [a, b](std::size_t i) { return a[i] * b[i]; });
 }
 
+/// Whether every entry is finite, in one pass without a branch per entry: v·0 is 0 for a finite v and NaN
+/// otherwise. Callers look at the entries one by one only when it says no, to name the culprit. Never throws.
+inline bool all_finite(std::span<const double> values) {
+  double poison = 0.0;
+  for (double value : values) poison += value * 0.0;
+  return poison == 0.0;
+}
+
 /// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
 /// gate is then the hard gate bit for bit. w and w_bar may alias. \pre w_bar.size() >= w.size() (not
 /// checked). Never throws.

@@ -73,11 +73,7 @@ bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) con
   }
   require_dofs(w.size(), "torque");
   require_dofs(w_bar.size(), "gated torque");
-  // One pass: w·0 is 0 for finite w and NaN otherwise; the entries are looked at one by one only on that
-  // rare path, to name the culprit.
-  double poison = 0.0;
-  for (double value : w) poison += value * 0.0;
-  if (poison != 0.0) [[unlikely]] {
+  if (!all_finite(w)) [[unlikely]] {  // then names the culprit
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (!std::isfinite(w[i])) fail("multi-port tank: torque[" + std::to_string(i) + "] is not finite");
     }
