@@ -23,7 +23,6 @@
 // destabilised mass–spring–damper).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <span>
 #include <string_view>
@@ -140,18 +139,6 @@ inline double power_limited_factor(double level_factor, double power_w, double m
 /// its power (EnergyTank, each port), so that one port is an EnergyTank exactly. product(i) must be pure.
 template <class Product>
 inline double sum_interleaved(std::size_t n, Product product) {
-  // The common arm and gripper sizes without a loop: each s_k is its first term and at most one more, and a
-  // 1-DoF port's sum is its one product. The same sums in the same order as the loops below (whose setup and
-  // tails cost more than the arithmetic at these sizes).
-  if (n - 4 < 4) {  // 4 <= n <= 7
-    double s0 = product(0), s1 = product(1), s2 = product(2);
-    const double s3 = product(3);
-    if (n > 4) s0 += product(4);
-    if (n > 5) s1 += product(5);
-    if (n > 6) s2 += product(6);
-    return (s0 + s1) + (s2 + s3);
-  }
-  if (n == 1) return product(0);
   if (n < 4) {
     if (n == 0) return 0.0;
     double sum = product(0);
@@ -187,14 +174,11 @@ inline bool all_finite(std::span<const double> values) {
 }
 
 /// w̄ = α·w, written so that α = 1 copies w and α = 0 writes +0.0 (not −0.0 for a negative w): the b = 0
-/// gate is then the hard gate bit for bit. w_bar may be w itself (the same entries), for gating in place.
-/// \pre w_bar.size() >= w.size() (not checked). Never throws.
+/// gate is then the hard gate bit for bit. w and w_bar may alias. \pre w_bar.size() >= w.size() (not
+/// checked). Never throws.
 inline void scale_torque(double factor, std::span<const double> w, std::span<double> w_bar) {
   if (factor == 1.0) {
-    // memmove rather than a loop: at 7 DoF the compiler's loop is scalar (it must allow for overlap) and
-    // costs twice the instructions (tank_bench). Nothing to copy onto itself, and no call with no entries
-    // (an empty span's data() may be null, which memmove does not accept even for 0 bytes).
-    if (!w.empty() && w_bar.data() != w.data()) std::memmove(w_bar.data(), w.data(), w.size_bytes());
+    for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = w[i];
   } else if (factor == 0.0) {
     for (std::size_t i = 0; i < w.size(); ++i) w_bar[i] = 0.0;
   } else {

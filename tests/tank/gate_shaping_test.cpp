@@ -35,7 +35,7 @@ double stated_order_sum(const std::vector<double>& terms) {
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
 // Terms of mixed signs over 12 orders of magnitude: another summation order gives other last bits for most
-// of them, so a fast path that summed in another order fails here.
+// of them, so an implementation that summed in another order fails here.
 std::vector<double> random_terms(std::mt19937_64& rng, std::size_t n) {
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-20, 20);
@@ -85,7 +85,7 @@ TEST(ScaleTorque, GatesInPlaceAndLeavesTheEntriesAfterTheTorqueAlone) {
   std::vector<double> longer(5, 9.0);
   scale_torque(1.0, w, longer);  // w_bar may be longer: only w.size() entries are written
   EXPECT_EQ(longer, (std::vector<double>{0.5, -1.0, 1.5, 9.0, 9.0}));
-  scale_torque(1.0, std::span<const double>{}, std::span<double>{});  // nothing, and no null-pointer copy
+  scale_torque(1.0, std::span<const double>{}, std::span<double>{});  // no entries: nothing to write
 }
 
 TEST(AllFinite, AnyNaNOrInfinityAnywhereIsFound) {
