@@ -12,9 +12,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-// w_pᵀq̇_p and w_pᵀΔq_p in the books' order: with one port, the same factor and quanta as an EnergyTank.
-double dot(std::span<const double> a, std::span<const double> b) { return dot_interleaved(a, b); }
-
 }  // namespace
 
 MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports)
@@ -95,8 +92,8 @@ inline double MultiPortTank::compute_factors(std::span<const double> w, std::spa
   double ungated_power_w = 0.0;
   for (const Port& port : ports_) {
     // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it. Without a limit (+inf) the
-    // factor is σ.
-    const double power_w = dot(slice(w, port), slice(qdot, port));
+    // factor is σ. In the books' order: with one port, the same factor as an EnergyTank.
+    const double power_w = dot_interleaved(slice(w, port), slice(qdot, port));
     port.factor = power_limited_factor(level_factor, power_w, port.limit_w);
     ungated_power_w += power_w;
     // The port's predicted power σ w_pᵀq̇_p, or its limit P_p when that binds (what α_p w_pᵀq̇_p is, to the
@@ -134,7 +131,7 @@ bool MultiPortTank::gate_factors(std::span<const double> w, std::span<const doub
   bool passed = false;
   for (const auto& port : ports_) {
     const double factor = port.factor * total_share;  // as gate() applies it
-    for (std::size_t i = 0; i < port.config.dofs; ++i) factor_per_dof[port.first + i] = factor;
+    std::ranges::fill(slice(factor_per_dof, port), factor);
     passed = passed || factor > 0.0;
   }
   return passed;
@@ -150,7 +147,7 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
   EnergyBooks::Booking drawn{0, 0.0};
   for (Port& port : ports_) {
-    const double work_j = dot(slice(w, port), slice(displacement, port));
+    const double work_j = dot_interleaved(slice(w, port), slice(displacement, port));  // an EnergyTank's quanta
     port.work_j = work_j;
     if (!(std::fabs(work_j) <= std::numeric_limits<double>::max())) [[unlikely]] {
       fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
