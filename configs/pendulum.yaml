@@ -13,7 +13,7 @@ tank:                          # mode off trains φ∞ (ê_k still measured); φ
   rule: no_refill              # paper eq:deltaenergy
   max_energy_j: null
 sac:
-  learner: autograd            # autograd (the reference) | fused (same maths, faster)
+  learner: fused               # fused (the default) | autograd (the reference it is tested against: same maths)
   actor_lr: 0.005              # Table I; authors' run: learning_rate = linear_schedule(5e-3)
   critic_lr: 0.005             # Table I (SB3 uses one learning rate for actor, critic and entropy coefficient)
   lr_schedule: linear          # authors' run: linear decay from 5e-3 to 0 over the run

@@ -47,8 +47,10 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("target_entropy_auto", c.sac.target_entropy_auto);
   v.field("target_entropy", c.sac.target_entropy);
   v.section("schedule");
+  v.field("loop", c.schedule.loop);
   v.field("training_episodes", c.schedule.training_episodes);
   v.field("training_episode_steps", c.schedule.training_episode_steps);
+  v.field("epoch_steps", c.schedule.epoch_steps);
   v.field("learning_starts", c.schedule.learning_starts);
   v.field("train_freq", c.schedule.train_freq);
   v.field("gradient_steps", c.schedule.gradient_steps);
@@ -77,6 +79,7 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("threads", c.run.threads);
   v.field("checkpoint_every_epochs", c.run.checkpoint_every_epochs);
   v.field("buffer_checkpoint", c.run.buffer_checkpoint);
+  v.field("keep_evaluated_checkpoints", c.run.keep_evaluated_checkpoints);
   v.done();
 }
 
@@ -100,6 +103,9 @@ constexpr NameTable<SdeResample, 2> names_table(SdeResample) {
 constexpr NameTable<RunPolicy, 2> names_table(RunPolicy) { return {{{RunPolicy::best, "best"}, {RunPolicy::last, "last"}}}; }
 constexpr NameTable<LearnerKind, 2> names_table(LearnerKind) {
   return {{{LearnerKind::autograd, "autograd"}, {LearnerKind::fused, "fused"}}};
+}
+constexpr NameTable<TrainingLoop, 2> names_table(TrainingLoop) {
+  return {{{TrainingLoop::sb3, "sb3"}, {TrainingLoop::rlkit, "rlkit"}}};
 }
 // The tank's own enums keep their names in tank/ (dependency-free); the table is built from them.
 inline NameTable<tank::TankMode, tank::kTankModes.size()> names_table(tank::TankMode) {

@@ -289,5 +289,6 @@ std::string_view to_string(UpdateOrder value) { return enum_text(value); }
 std::string_view to_string(SdeResample value) { return enum_text(value); }
 std::string_view to_string(RunPolicy value) { return enum_text(value); }
 std::string_view to_string(LearnerKind value) { return enum_text(value); }
+std::string_view to_string(TrainingLoop value) { return enum_text(value); }
 
 }  // namespace etank::config

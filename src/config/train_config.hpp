@@ -28,6 +28,10 @@ enum class UpdateOrder { after_rollout, interleaved };
 enum class SdeResample { rollout, episode };         // when gSDE draws a new exploration matrix
 enum class RunPolicy { best, last };                 // which checkpoint of a run evaluate/task-energy/studies use
 enum class LearnerKind { autograd, fused };
+// Whose off-policy loop the schedule describes: sb3 (the authors' Pendulum: an epoch is one training episode,
+// learning_starts counted inside it) or rlkit (robosuite-benchmark's Door: learning_starts collected before
+// epoch 1, then every epoch collects epoch_steps from a fresh episode, in rollouts each followed by updates).
+enum class TrainingLoop { sb3, rlkit };
 
 std::string_view to_string(ExplorationMode value);
 std::string_view to_string(LrSchedule value);
@@ -36,6 +40,7 @@ std::string_view to_string(UpdateOrder value);
 std::string_view to_string(SdeResample value);
 std::string_view to_string(RunPolicy value);
 std::string_view to_string(LearnerKind value);
+std::string_view to_string(TrainingLoop value);
 
 struct EnvSection {
   std::string name = "pendulum";
@@ -62,7 +67,7 @@ struct TankSection {
 };
 
 struct SacSection {
-  LearnerKind learner = LearnerKind::autograd;
+  LearnerKind learner = LearnerKind::fused;   // autograd: the reference the fused learner is tested against
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   LrSchedule lr_schedule = LrSchedule::constant;
@@ -77,17 +82,26 @@ struct SacSection {
   bool target_entropy_auto = true;            // target entropy = −dim(A)
 };
 
-// SB3's off-policy loop: collect train_freq env steps (a rollout), then run gradient_steps updates; training
-// episodes are cut at training_episode_steps; total = training_episodes × training_episode_steps env steps. An
-// "epoch" (one progress.csv row, the paper's word) is training_episode_steps env steps: one training episode
-// unless the tank ends it early (Extended Termination).
+// The off-policy loop. sb3 (SB3's learn()): collect train_freq env steps (a rollout), then gradient_steps
+// updates once more than learning_starts steps are in; an "epoch" (one progress.csv row, the paper's word) is
+// one training episode of training_episode_steps steps unless the tank ends it early (Extended Termination).
+// rlkit (rlkit's batch RL algorithm): learning_starts steps (min_num_steps_before_training) are collected
+// before epoch 1; each epoch then collects epoch_steps (num_expl_steps_per_train_loop) from a fresh episode in
+// rollouts of train_freq steps, each followed by gradient_steps updates (num_trains_per_train_loop); episodes
+// are cut at training_episode_steps (max_path_length) and at the epoch's end.
 struct ScheduleSection {
-  int training_episodes = 200;                // paper Table I "epochs"
-  int training_episode_steps = 2500;          // paper "steps per epoch": the time limit of a training episode
+  TrainingLoop loop = TrainingLoop::sb3;
+  int training_episodes = 200;                // epochs: paper Table I "epochs" (sb3: one training episode each)
+  int training_episode_steps = 2500;          // the time limit of a training episode (sb3: paper "steps per epoch")
+  int epoch_steps = 0;                        // env steps per epoch; 0: training_episode_steps (required by rlkit)
   std::int64_t learning_starts = 2500;        // paper "steps before training": updates start after this many steps
   int train_freq = 500;                       // paper "steps per trajectory": env steps per rollout
   int gradient_steps = 500;                   // paper "gradient steps": updates per rollout
   UpdateOrder update_order = UpdateOrder::after_rollout;  // after_rollout (SB3) or spread evenly over the rollout
+
+  int steps_per_epoch() const { return epoch_steps > 0 ? epoch_steps : training_episode_steps; }
+  // Env steps collected before epoch 1 begins (rlkit's warm-up), none with sb3.
+  std::int64_t steps_before_epochs() const { return loop == TrainingLoop::rlkit ? learning_starts : 0; }
 };
 
 // Periodic deterministic evaluation (SB3's EvalCallback): the best-scoring checkpoint is kept beside the last.
@@ -121,6 +135,7 @@ struct RunSection {
   int threads = 0;                            // OpenBLAS threads; 0 = as OPENBLAS_NUM_THREADS (torch pool: 1)
   int checkpoint_every_epochs = 1;
   bool buffer_checkpoint = true;              // save the replay buffer with the latest checkpoint
+  bool keep_evaluated_checkpoints = false;    // also keep checkpoints/evaluated/epoch_N at every evaluation
 };
 
 struct TrainConfig {
@@ -134,7 +149,7 @@ struct TrainConfig {
   RunSection run;
 
   std::int64_t total_env_steps() const {
-    return static_cast<std::int64_t>(schedule.training_episodes) * schedule.training_episode_steps;
+    return schedule.steps_before_epochs() + static_cast<std::int64_t>(schedule.training_episodes) * schedule.steps_per_epoch();
   }
 };
 

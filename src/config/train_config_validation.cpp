@@ -94,11 +94,21 @@ void validate(const TrainConfig& c) {
   require_in("schedule.training_episodes", c.schedule.training_episodes, 1, 10'000'000);
   require_in("schedule.training_episode_steps", c.schedule.training_episode_steps, 1, 100'000'000);
   require_at_least("schedule.learning_starts", c.schedule.learning_starts, 0);
-  require_in("schedule.train_freq", c.schedule.train_freq, 1, c.schedule.training_episode_steps);
-  if (c.schedule.training_episode_steps % c.schedule.train_freq != 0)
+  require_at_least("schedule.epoch_steps", c.schedule.epoch_steps, 0);
+  if (c.schedule.loop == TrainingLoop::sb3 && c.schedule.epoch_steps != 0 &&
+      c.schedule.epoch_steps != c.schedule.training_episode_steps)
+    range_error("schedule.epoch_steps", std::to_string(c.schedule.epoch_steps),
+                fmt::format("with schedule.loop = sb3 an epoch is one training episode: leave it 0 or set it to "
+                            "schedule.training_episode_steps ({}); schedule.loop = rlkit decouples them",
+                            c.schedule.training_episode_steps));
+  if (c.schedule.loop == TrainingLoop::rlkit && c.schedule.epoch_steps == 0)
+    range_error("schedule.epoch_steps", "0", "schedule.loop = rlkit needs the env steps collected per epoch");
+  const int epoch = c.schedule.steps_per_epoch();
+  require_in("schedule.epoch_steps", epoch, 1, 100'000'000);
+  require_in("schedule.train_freq", c.schedule.train_freq, 1, epoch);
+  if (epoch % c.schedule.train_freq != 0)
     range_error("schedule.train_freq", std::to_string(c.schedule.train_freq),
-                fmt::format("must divide schedule.training_episode_steps ({}) so that every epoch ends with a "
-                            "rollout", c.schedule.training_episode_steps));
+                fmt::format("must divide the steps of an epoch ({}) so that every epoch ends with a rollout", epoch));
   require_in("schedule.gradient_steps", c.schedule.gradient_steps, 0, 1'000'000);
 
   require_at_least("evaluation.every_episodes", c.evaluation.every_episodes, 0);

@@ -7,7 +7,9 @@ namespace etank::experiments {
 StudyProfile pendulum_profile(const std::string& name) {
   // quick: the README's main job — ~10 minutes on 2 cores, the authors' schedule on smaller networks, shorter.
   // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
-  if (name == "paper") return {"paper", {}, 100, "0,7,11,17,29"};
+  // The paper profile keeps every evaluated checkpoint (no buffer: a few MB each) so that "best" can be chosen
+  // again afterwards, e.g. with the authors' evaluation normalisation; training itself is the config's.
+  if (name == "paper") return {"paper", {"run.keep_evaluated_checkpoints=true"}, 100, "0,7,11,17,29"};
   if (name == "quick") {
     // The authors' schedule (configs/pendulum.yaml: 2500-step training episodes, 500-step rollouts each
     // followed by 500 updates, best of periodic evaluations, their normalisation and learning rates) with the

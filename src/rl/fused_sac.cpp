@@ -180,7 +180,9 @@ double FusedSacLearner::critic_step(double learning_rate) {
   }
   fused_critic_.backward_parameters(gemm_, parameters, data(critic_gradient_));
   critic_adam_.step(critic_flat_.values(), critic_gradient_, learning_rate);
-  return 0.5 * squares / static_cast<double>(b);
+  // Reported as the float32 loss the autograd learner computes: one beyond float's range is inf, which the
+  // divergence guard stops at the gradient step that produced it (the double sum alone would hide it).
+  return static_cast<float>(0.5 * squares / static_cast<double>(b));
 }
 
 double FusedSacLearner::actor_step(const float* unit_noise, float alpha, double learning_rate) {
@@ -207,7 +209,7 @@ double FusedSacLearner::actor_step(const float* unit_noise, float alpha, double 
   fused_actor_.backward(gemm_, data(actor_flat_.values()), observations, unit_noise, action_gradient_.data(),
                         mean_weight * alpha, b, data(actor_gradient_));
   actor_adam_.step(actor_flat_.values(), actor_gradient_, learning_rate);
-  return loss / static_cast<double>(b);
+  return static_cast<float>(loss / static_cast<double>(b));  // float32, as the critic loss above
 }
 
 }  // namespace etank::rl

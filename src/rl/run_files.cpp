@@ -114,4 +114,8 @@ fs::path run_policy_checkpoint(const fs::path& run_dir, const config::TrainConfi
   return chosen;
 }
 
+std::filesystem::path evaluated_checkpoint_dir(const std::filesystem::path& run_dir, int epoch) {
+  return run_dir / "checkpoints" / "evaluated" / fmt::format("epoch_{:05d}", epoch);
+}
+
 }  // namespace etank::rl

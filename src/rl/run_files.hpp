@@ -1,10 +1,11 @@
 #pragma once
 // The files of a training run directory and their schemas, in one place (readers and writers use these):
 //   config.yaml    the resolved configuration (config::to_yaml): the whole run, what --resume continues
-//   progress.csv   one row per epoch (= schedule.training_episode_steps env steps), columns kProgressColumns
+//   progress.csv   one row per epoch (schedule.steps_per_epoch() env steps), columns kProgressColumns
 //   metadata.json  {"sessions": [...]}: one entry per invocation (start time, epoch it started from, the platform:
 //                  etank commit, BLAS library and kernel, thread counts), since a run may be resumed elsewhere
 //   checkpoints/latest, checkpoints/best   rl/checkpoint.hpp; best = highest periodic evaluation score
+//   checkpoints/evaluated/epoch_N          every evaluated epoch's learner (run.keep_evaluated_checkpoints)
 //   policy.pt      the deterministic actor of the run's policy (evaluation.policy: best or last) as TorchScript
 #include <filesystem>
 #include <string>
@@ -66,6 +67,9 @@ void record_session(const std::filesystem::path& run_dir, int starting_epoch);
 
 // The checkpoint a run's users load: checkpoints/best or checkpoints/latest as evaluation.policy says. Throws
 // UserError when that checkpoint does not exist yet, naming the other one.
+// checkpoints/evaluated/epoch_N (N zero-padded to 5 digits, so that names sort as epochs do).
+std::filesystem::path evaluated_checkpoint_dir(const std::filesystem::path& run_dir, int epoch);
+
 std::filesystem::path run_policy_checkpoint(const std::filesystem::path& run_dir, const config::TrainConfig& config);
 
 }  // namespace etank::rl

@@ -34,6 +34,7 @@ struct Episode {
   bool running = false, depleted = false;
   int steps = 0;
   double episode_return = 0.0;
+  double energy_spent_j = 0.0;       // ê of the episode so far (the environment reports it cumulated)
   std::vector<double> port_spent_j;  // ê of each port so far (the environment reports it cumulated)
 };
 
@@ -51,15 +52,20 @@ class Training {
   }
   bool already_complete() const { return already_complete_; }
   void start();             // writes config.yaml, progress.csv and the session record
+  void collect_warmup();    // rlkit: the learning_starts steps before epoch 1 (nothing to do with sb3)
   void collect_rollout();   // train_freq env steps; interleaved updates among them
   void train_after_rollout();
-  bool at_epoch_end() const { return state_.env_steps % config_.schedule.training_episode_steps == 0; }
+  bool at_epoch_end() const {
+    const std::int64_t in_epochs = state_.env_steps - schedule_.steps_before_epochs();
+    return in_epochs > 0 && in_epochs % schedule_.steps_per_epoch() == 0;
+  }
   void end_epoch();         // log, evaluate, checkpoint
   TrainSummary summary() const;
 
  private:
   void collect_step(int step_in_rollout);
   void start_episode();
+  void cut_episode();
   void book_port_energy(std::span<const double> port_spent_j);
   void start_epoch_stats();
   void check_episode_length(const core::StepResult& result) const;
@@ -70,7 +76,7 @@ class Training {
   }
   double learning_rate(double initial) const;
   double evaluate();
-  void save_checkpoints(bool improved);
+  void save_checkpoints(bool improved, bool evaluated);
   std::string at_env_step() const {
     return fmt::format("epoch {}, env step {}", state_.epoch + 1, state_.env_steps + 1);
   }
@@ -150,6 +156,30 @@ double Training::learning_rate(double initial) const {
   return initial * std::max(1e-8, 1.0 - progress);
 }
 
+// rlkit collects min_num_steps_before_training with the exploration policy before its first epoch, episodes
+// cut at max_path_length and the last one where the warm-up ends; every epoch then starts a fresh episode.
+void Training::collect_warmup() {
+  if (schedule_.loop != config::TrainingLoop::rlkit || state_.env_steps >= schedule_.learning_starts) return;
+  if (config_.exploration.sde_resample == config::SdeResample::rollout) {
+    agent_.reset_exploration(state_.explore_rng);
+    summary_.exploration_resets += 1;
+  }
+  for (int k = 0; state_.env_steps < schedule_.learning_starts; ++k) {
+    if (stopping()) return;
+    collect_step(k);
+  }
+  cut_episode();
+  start_epoch_stats();  // the warm-up belongs to no epoch's row
+  epoch_start_ = std::chrono::steady_clock::now();
+}
+
+// Ends the episode in progress where the loop (not the environment) says so: its next step starts a new one.
+void Training::cut_episode() {
+  if (!episode_.running) return;
+  epoch_.end_episode(episode_.episode_return, episode_.energy_spent_j);
+  episode_.running = false;
+}
+
 void Training::collect_rollout() {
   if (stopping()) return;
   if (config_.exploration.sde_resample == config::SdeResample::rollout) {
@@ -183,7 +213,7 @@ void Training::start_episode() {
     agent_.reset_exploration(state_.explore_rng);
     summary_.exploration_resets += 1;
   }
-  episode_ = Episode{true, false, 0, 0.0, std::vector<double>(port_names_.size(), 0.0)};
+  episode_ = Episode{true, false, 0, 0.0, 0.0, std::vector<double>(port_names_.size(), 0.0)};
   summary_.episodes_started += 1;
 }
 
@@ -244,6 +274,7 @@ void Training::collect_step(int step_in_rollout) {
   agent_.rewards().update(result.reward, episode_over);
   state_.env_steps += 1;
   episode_.episode_return += result.reward;
+  episode_.energy_spent_j = result.info.energy_spent_j;
   epoch_.epoch_return += result.reward;
   epoch_.energy_spent_j += result.info.delta_e_j;
   book_port_energy(result.info.tank_port_spent_j);
@@ -258,10 +289,11 @@ void Training::collect_step(int step_in_rollout) {
   }
   observation_.swap(next_observation_);
 
-  if (options_.log && options_.progress_bar && state_.env_steps % 250 == 0) {
-    const std::int64_t in_epoch = (state_.env_steps - 1) % schedule_.training_episode_steps + 1;
+  const std::int64_t in_epochs = state_.env_steps - schedule_.steps_before_epochs();
+  if (options_.log && options_.progress_bar && state_.env_steps % 250 == 0 && in_epochs > 0) {
+    const std::int64_t in_epoch = (in_epochs - 1) % schedule_.steps_per_epoch() + 1;
     *options_.log << fmt::format("\repoch {}/{}  step {}/{}  tank {:.3f} J  depletions {}   ", state_.epoch + 1,
-                                 schedule_.training_episodes, in_epoch, schedule_.training_episode_steps, tank_level_j_,
+                                 schedule_.training_episodes, in_epoch, schedule_.steps_per_epoch(), tank_level_j_,
                                  epoch_.depletions)
                   << std::flush;
   }
@@ -290,6 +322,7 @@ double Training::evaluate() {
 void Training::end_epoch() {
   const double epoch_wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_start_).count();
+  if (schedule_.loop == config::TrainingLoop::rlkit) cut_episode();  // rlkit's epochs start fresh episodes
   state_.epoch += 1;
   state_.wall_s += epoch_wall_s;
   const bool evaluation_due = eval_env_ && state_.epoch % config_.evaluation.every_episodes == 0;
@@ -300,7 +333,7 @@ void Training::end_epoch() {
   row.env_steps = state_.env_steps;
   row.grad_steps = state_.grad_steps;
   row.wall_s = state_.wall_s;
-  row.steps_per_s = epoch_wall_s > 0.0 ? schedule_.training_episode_steps / epoch_wall_s : kNaN;
+  row.steps_per_s = epoch_wall_s > 0.0 ? schedule_.steps_per_epoch() / epoch_wall_s : kNaN;
   epoch_.fill(row);
   row.eval_return = eval_return;
   progress_rows_.push_back(progress_row_text(row));
@@ -323,18 +356,20 @@ void Training::end_epoch() {
   // resumed from this point draws exactly what an uninterrupted one does.
   action_noise_.reset();
   agent_.discard_cached_noise();
-  save_checkpoints(improved);
+  save_checkpoints(improved, evaluation_due);
   if (std::isfinite(row.mean_episode_return)) summary_.last_mean_episode_return = row.mean_episode_return;
   start_epoch_stats();
   epoch_start_ = std::chrono::steady_clock::now();
 }
 
 // checkpoints/latest (with the buffer unless disabled) when due, checkpoints/best when the evaluation improved,
+// checkpoints/evaluated/epoch_N at every evaluation when asked (to re-select "best" another way afterwards),
 // and policy.pt from the checkpoint the run's users load (evaluation.policy).
-void Training::save_checkpoints(bool improved) {
+void Training::save_checkpoints(bool improved, bool evaluated) {
   const bool latest_due =
       state_.epoch % config_.run.checkpoint_every_epochs == 0 || state_.epoch == schedule_.training_episodes;
-  if (latest_due || improved) guard_.check_learner(state_.epoch, agent_.learner());
+  const bool keep_evaluated = evaluated && config_.run.keep_evaluated_checkpoints;
+  if (latest_due || improved || keep_evaluated) guard_.check_learner(state_.epoch, agent_.learner());
   const bool policy_is_best = config_.evaluation.policy == config::RunPolicy::best;
   const fs::path checkpoints = options_.run_dir / "checkpoints";
   if (latest_due) {
@@ -342,6 +377,9 @@ void Training::save_checkpoints(bool improved) {
     if (!policy_is_best) export_deterministic_actor(agent_, options_.run_dir / kPolicyFile);
     guard_.checkpoint_written(state_.epoch);
     last_checkpoint_epoch_ = state_.epoch;
+  }
+  if (keep_evaluated) {
+    save_checkpoint(evaluated_checkpoint_dir(options_.run_dir, state_.epoch), agent_, to_json(state_), nullptr);
   }
   if (improved) {
     save_checkpoint(checkpoints / "best", agent_, to_json(state_), nullptr);
@@ -368,6 +406,7 @@ TrainSummary train(const config::TrainConfig& config, const TrainOptions& option
   Training run(config, options);
   if (run.already_complete()) return run.summary();  // nothing to do, nothing rewritten
   run.start();
+  run.collect_warmup();
   while (!run.finished()) {
     run.collect_rollout();
     run.train_after_rollout();

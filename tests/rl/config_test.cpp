@@ -51,22 +51,34 @@ TEST(ConfigTest, PendulumPresetHoldsTableI) {
   EXPECT_DOUBLE_EQ(c.normalization.observation_clip, 1.0);
   EXPECT_EQ(c.sac.lr_schedule, LrSchedule::linear);
   EXPECT_TRUE(c.sac.target_entropy_auto);
+  EXPECT_EQ(c.sac.learner, LearnerKind::fused);
+  EXPECT_EQ(c.schedule.loop, TrainingLoop::sb3);
 }
 
-TEST(ConfigTest, DoorPresetHoldsTableI) {
+// The Door preset is robosuite-benchmark's rlkit run (the paper's Door agent), Table I where it agrees.
+TEST(ConfigTest, DoorPresetIsTheBenchmarksRlkitRun) {
   const TrainConfig c = load_train_config(kDoor);
   EXPECT_EQ(c.env.name, "door");
-  EXPECT_DOUBLE_EQ(c.sac.actor_lr, 0.01);
+  EXPECT_DOUBLE_EQ(c.sac.actor_lr, 0.001);  // variant.json policy_lr (Table I prints 0.01)
   EXPECT_DOUBLE_EQ(c.sac.critic_lr, 0.0005);
   EXPECT_DOUBLE_EQ(c.sac.tau, 0.005);
   EXPECT_EQ(c.sac.batch_size, 128);
-  EXPECT_EQ(c.schedule.training_episodes, 2000);
-  EXPECT_EQ(c.schedule.training_episode_steps, 2500);
-  EXPECT_EQ(c.schedule.train_freq, 500);
-  EXPECT_EQ(c.schedule.learning_starts, 3300);
   EXPECT_EQ(c.sac.target_update_period, 5);
-  EXPECT_EQ(c.schedule.gradient_steps, 1000);  // two updates per env step
   EXPECT_EQ(c.sac.hidden_layers, (std::vector<int>{256, 256}));
+  EXPECT_EQ(c.sac.learner, LearnerKind::fused);
+  EXPECT_EQ(c.schedule.loop, TrainingLoop::rlkit);
+  EXPECT_EQ(c.schedule.training_episodes, 2000);
+  EXPECT_EQ(c.schedule.training_episode_steps, 500);
+  EXPECT_EQ(c.schedule.epoch_steps, 2500);
+  EXPECT_EQ(c.schedule.train_freq, 2500);
+  EXPECT_EQ(c.schedule.learning_starts, 3300);
+  EXPECT_EQ(c.schedule.gradient_steps, 1000);  // 0.4 updates per env step
+  EXPECT_EQ(c.total_env_steps(), 5'003'300);   // the benchmark's exploration steps per run
+  EXPECT_EQ(c.evaluation.every_episodes, 1);
+  EXPECT_EQ(c.evaluation.episodes, 5);
+  EXPECT_EQ(c.exploration.mode, ExplorationMode::gaussian);
+  EXPECT_FALSE(c.normalization.observations);
+  EXPECT_FALSE(c.normalization.rewards);
 }
 
 TEST(ConfigTest, OverridesApplyWithYamlValues) {
@@ -109,8 +121,15 @@ TEST(ConfigTest, OutOfRangeValuesNameTheKey) {
   EXPECT_NE(error_of({"sac.gamma=1.5"}).find("sac.gamma"), std::string::npos);
   EXPECT_NE(error_of({"sac.tau=0"}).find("sac.tau"), std::string::npos);
   EXPECT_NE(error_of({"schedule.training_episodes=0"}).find("schedule.training_episodes"), std::string::npos);
-  EXPECT_NE(error_of({"schedule.train_freq=300"}).find("must divide schedule.training_episode_steps"),
+  EXPECT_NE(error_of({"schedule.train_freq=300"}).find("must divide the steps of an epoch (2500)"),
             std::string::npos);
+  // An epoch of its own length belongs to rlkit's loop; sb3's epoch is one training episode.
+  EXPECT_NE(error_of({"schedule.epoch_steps=5000"}).find("schedule.epoch_steps = 5000: with schedule.loop = sb3"),
+            std::string::npos);
+  EXPECT_EQ(error_of({"schedule.epoch_steps=2500"}), "");
+  EXPECT_NE(error_of({"schedule.loop=rlkit"}).find("schedule.epoch_steps = 0: schedule.loop = rlkit needs"),
+            std::string::npos);
+  EXPECT_NE(error_of({"schedule.loop=rllib"}).find("must be one of sb3, rlkit"), std::string::npos);
   EXPECT_NE(error_of({"evaluation.every_episodes=0"}).find("evaluation.policy"), std::string::npos);
   EXPECT_NE(error_of({"tank.mode=on"}).find("tank.mode = 'on': must be one of off, inference, "
                                             "extended_termination, extended_state"),

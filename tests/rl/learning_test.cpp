@@ -129,8 +129,9 @@ int seeds_clearing_the_bar(const std::vector<SeedOutcome>& outcomes) {
 }
 
 TEST(LearningTest, SwingsUpAndHoldsWithTheTankOff) {
-  // Under sanitizers the Extended Termination case below runs the same learner and trainer with the tank's
-  // gate and termination on top, so this case would add minutes of the suite's time and no code path.
+  // Under sanitizers the Extended Termination case below runs the same (default, fused) learner and trainer
+  // with the tank's gate and termination on top, so this case would add minutes of the suite's time and no
+  // code path.
   if (sanitized()) GTEST_SKIP() << "the release suite's; under sanitizers its code paths run in the Extended "
                                    "Termination case";
   const auto outcomes = train_every_seed("off", {});
@@ -138,10 +139,11 @@ TEST(LearningTest, SwingsUpAndHoldsWithTheTankOff) {
       << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
 }
 
-TEST(LearningTest, SwingsUpAndHoldsWithTheFusedLearner) {
-  // The same run with `sac.learner: fused`: the same maths rounded otherwise, so it must clear the same bar
-  // on as many seeds (its trajectories differ from the autograd learner's as a different kernel's would).
-  const auto outcomes = train_every_seed("fused", {"sac.learner=fused"});
+TEST(LearningTest, SwingsUpAndHoldsWithTheAutogradLearner) {
+  // The default learner is the fused one; `sac.learner: autograd` is the reference it is held to: the same
+  // maths rounded otherwise, so it must clear the same bar on as many seeds (its trajectories differ from the
+  // fused learner's as a different kernel's would).
+  const auto outcomes = train_every_seed("autograd", {"sac.learner=autograd"});
   EXPECT_GE(seeds_clearing_the_bar(outcomes), kRequiredSeeds)
       << "fewer than " << kRequiredSeeds << " of " << kSeeds.size() << " seeds reached " << kThreshold;
 }

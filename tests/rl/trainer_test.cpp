@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -151,6 +152,91 @@ TEST_F(TrainerTest, AnEnvironmentIgnoringTheEpisodeLengthIsAUserError) {
     EXPECT_NE(std::string(error.what()).find("schedule.training_episode_steps = 200"), std::string::npos)
         << error.what();
   }
+}
+
+// Counts what a trainer does with its environments: the env step at which each training episode started, and
+// how many evaluation episodes ran (evaluation environments are told apart by their episode length).
+struct EnvLog {
+  std::vector<long> training_episode_starts;
+  int evaluation_episodes = 0;
+};
+class LoggingToyEnv final : public core::Env {
+ public:
+  LoggingToyEnv(int max_episode_steps, EnvLog& log, bool evaluation)
+      : inner_(max_episode_steps), log_(log), evaluation_(evaluation) {}
+  const core::EnvSpec& spec() const override { return inner_.spec(); }
+  core::ResetResult reset(std::optional<std::uint64_t> seed) override {
+    if (evaluation_) log_.evaluation_episodes += 1;
+    else log_.training_episode_starts.push_back(steps_);
+    return inner_.reset(seed);
+  }
+  core::StepResult step(std::span<const double> action) override {
+    steps_ += 1;
+    return inner_.step(action);
+  }
+
+ private:
+  testing_support::ToyEnv inner_;
+  EnvLog& log_;
+  bool evaluation_;
+  long steps_ = 0;
+};
+
+// rlkit's batch loop (robosuite-benchmark's Door run): learning_starts steps before epoch 1, then per epoch
+// epoch_steps collected from a fresh episode, gradient_steps updates after each rollout, 5 evaluation episodes.
+config::TrainConfig rlkit_config(int epochs) {
+  config::TrainConfig config = testing_support::toy_train_config(epochs);
+  config.schedule.loop = config::TrainingLoop::rlkit;
+  config.schedule.training_episode_steps = 20;  // max_path_length
+  config.schedule.epoch_steps = 100;            // num_expl_steps_per_train_loop
+  config.schedule.learning_starts = 130;        // min_num_steps_before_training
+  config.schedule.train_freq = 100;             // one train loop per epoch ...
+  config.schedule.gradient_steps = 40;          // ... of num_trains_per_train_loop updates
+  config.evaluation.episodes = 5;
+  config.evaluation.episode_steps = 7;
+  return config;
+}
+
+TEST_F(TrainerTest, RlkitLoopCollectsBeforeTheEpochsThenTrainsAfterEachEpochsCollection) {
+  EnvLog log;
+  TrainOptions options;
+  options.run_dir = root_ / "rlkit";
+  fs::create_directories(options.run_dir / "checkpoints");
+  options.make_env = [&log](int steps) { return std::make_unique<LoggingToyEnv>(steps, log, steps == 7); };
+  const TrainSummary summary = train(rlkit_config(3), options);
+  const io::CsvTable table = progress("rlkit");
+  ASSERT_EQ(table.rows.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(table.rows[r][table.column("env_steps")], std::to_string(130 + 100 * (r + 1))) << "row " << r;
+    EXPECT_EQ(table.rows[r][table.column("grad_steps")], std::to_string(40 * (r + 1))) << "row " << r;
+  }
+  EXPECT_EQ(summary.grad_steps, 120);
+  EXPECT_EQ(log.evaluation_episodes, 3 * 5);
+  // A fresh episode where the warm-up ends and at every epoch's start, whatever the episode in progress did.
+  for (long start : {0L, 130L, 230L, 330L})
+    EXPECT_NE(std::find(log.training_episode_starts.begin(), log.training_episode_starts.end(), start),
+              log.training_episode_starts.end())
+        << "no episode started at env step " << start;
+  for (std::size_t i = 1; i < log.training_episode_starts.size(); ++i)
+    EXPECT_LE(log.training_episode_starts[i] - log.training_episode_starts[i - 1], 20) << "an episode over 20 steps";
+  // Resuming continues the same loop: no second warm-up.
+  const TrainSummary resumed = run(rlkit_config(4), "rlkit", /*resume=*/true);
+  EXPECT_EQ(resumed.env_steps, 130 + 400);
+  EXPECT_EQ(resumed.grad_steps, 160);
+}
+
+TEST_F(TrainerTest, EvaluatedCheckpointsAreKeptOnlyWhenAsked) {
+  config::TrainConfig config = testing_support::toy_train_config(3);
+  config.evaluation.every_episodes = 2;
+  run(config, "plain");
+  EXPECT_FALSE(fs::exists(root_ / "plain" / "checkpoints" / "evaluated"));
+  config.run.keep_evaluated_checkpoints = true;
+  config.schedule.training_episodes = 4;
+  run(config, "kept");
+  EXPECT_TRUE(fs::exists(root_ / "kept" / "checkpoints" / "evaluated" / "epoch_00002" / "manifest.json"));
+  EXPECT_TRUE(fs::exists(root_ / "kept" / "checkpoints" / "evaluated" / "epoch_00004" / "manifest.json"));
+  EXPECT_FALSE(fs::exists(root_ / "kept" / "checkpoints" / "evaluated" / "epoch_00003"));
+  EXPECT_FALSE(fs::exists(root_ / "kept" / "checkpoints" / "evaluated" / "epoch_00002" / "buffer.bin"));
 }
 
 TEST_F(TrainerTest, ResumeContinuesTheEpochCount) {
