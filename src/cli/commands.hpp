@@ -20,5 +20,6 @@ void add_study_task_command(CLI::App& app); // study_task_command.cpp (hidden: w
 
 void add_train_command(CLI::App& app);      // train_command.cpp (built when etank_rl exists)
 void add_bench_learner_command(CLI::App& bench);  // bench_learner_command.cpp (built when etank_rl exists)
+void add_replay_evaluations_command(CLI::App& app);  // replay_evaluations_command.cpp (built when etank_rl exists)
 
 }  // namespace etank::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   etank::cli::add_plot_command(app);
 #ifdef ETANK_HAVE_RL
   etank::cli::add_train_command(app);
+  etank::cli::add_replay_evaluations_command(app);
 #endif
   auto* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments end to end");
   reproduce->require_subcommand(1);

@@ -5,18 +5,19 @@
 namespace etank::experiments {
 
 StudyProfile pendulum_profile(const std::string& name) {
-  // quick: the README's main job — ~10 minutes on 2 cores, the authors' schedule on smaller networks, shorter.
-  // paper: Table I as configs/pendulum.yaml holds it. smoke: the integration test's few-second budget.
+  // quick: the README's main job — minutes on 2 cores. paper: Table I as configs/pendulum.yaml holds it (and
+  // every evaluated checkpoint kept). smoke: the integration test's few-second budget.
   // The paper profile keeps every evaluated checkpoint (no buffer: a few MB each) so that "best" can be chosen
   // again afterwards, e.g. with the authors' evaluation normalisation; training itself is the config's.
   if (name == "paper") return {"paper", {"run.keep_evaluated_checkpoints=true"}, 100, "0,7,11,17,29"};
   if (name == "quick") {
     // The authors' schedule (configs/pendulum.yaml: 2500-step training episodes, 500-step rollouts each
-    // followed by 500 updates, best of periodic evaluations, their normalisation and learning rates) with the
-    // two changes that buy the 10-minute budget: [64, 64] networks (≈ 2.6 ms per update here instead of ≈ 10)
-    // and 25 training episodes instead of 200 (evaluated every 5 instead of every 20, so that "best" chooses).
+    // followed by 500 updates, best of periodic evaluations, their normalisation and learning rates, the fused
+    // learner) with two changes: [64, 64] networks (≈ 0.24 ms per training step instead of ≈ 6) and 100
+    // training episodes instead of 200, evaluated every 10 instead of every 20 (ten evaluations, as the paper's
+    // run has). 100 episodes rather than 25: at 25, φ_e0 was still behind φ∞ on 5 of 6 seed × kernel runs.
     return {"quick",
-            {"sac.hidden_layers=[64,64]", "schedule.training_episodes=25", "evaluation.every_episodes=5"},
+            {"sac.hidden_layers=[64,64]", "schedule.training_episodes=100", "evaluation.every_episodes=10"},
             30,
             "0,7,11"};
   }

@@ -24,6 +24,7 @@ add_library(etank_rl
   epoch_stats.cpp
   loop_state.cpp
   policy_evaluation.cpp
+  evaluation_replay.cpp
   run_files.cpp
   divergence_guard.cpp
   learner_speed.cpp)

@@ -35,6 +35,8 @@ inline constexpr const char* kPolicyFile = "policy.pt";
 //   depletions                          episodes whose tank was depleted in the epoch
 //   alpha, actor_loss, critic_loss      means over the epoch's updates
 //   eval_return                         mean deterministic return of the evaluation after this epoch
+//   eval_success                        fraction of its episodes with the task's "success" metric > 0 at any
+//                                       step (NaN: no evaluation, or a task without that metric)
 struct EpochRow {
   int epoch = 0;
   long long env_steps = 0, grad_steps = 0;
@@ -47,6 +49,7 @@ struct EpochRow {
   int depletions = 0;
   double alpha = 0.0, actor_loss = 0.0, critic_loss = 0.0;
   double eval_return = 0.0;
+  double eval_success = 0.0;
   std::vector<double> port_energy_spent_j;  // one per port, in the tank's port order
 };
 // The header for a tank with these named ports (none: the paper's tank).

@@ -36,6 +36,14 @@ class SacPolicy final : public core::Policy {
 
 }  // namespace
 
+// The run a checkpoint belongs to: the nearest directory above it with a config.yaml (checkpoints/latest and
+// checkpoints/evaluated/epoch_N alike); the grandparent when there is none, so the error names where it looked.
+fs::path run_of_checkpoint(const fs::path& checkpoint) {
+  for (fs::path dir = checkpoint.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
+    if (fs::exists(dir / kRunConfigFile)) return dir;
+  return checkpoint.parent_path().parent_path();
+}
+
 bool is_run_or_checkpoint(const fs::path& path) {
   return fs::exists(path / "manifest.json") || (fs::exists(path / "config.yaml") && fs::is_directory(path / "checkpoints"));
 }
@@ -43,7 +51,7 @@ bool is_run_or_checkpoint(const fs::path& path) {
 std::unique_ptr<core::Policy> load_run_policy(const fs::path& path, const core::EnvSpec& env, std::uint64_t seed,
                                         bool deterministic) {
   const bool checkpoint_dir = fs::exists(path / "manifest.json");
-  const fs::path run = checkpoint_dir ? path.parent_path().parent_path() : path;
+  const fs::path run = checkpoint_dir ? run_of_checkpoint(path) : path;
   if (!fs::exists(run / kRunConfigFile))
     throw UserError(fmt::format("policy {}: no {} (not a training run directory)", path.string(), kRunConfigFile));
   const config::TrainConfig config = read_run_config(run);

@@ -11,6 +11,9 @@
 
 namespace etank::rl {
 
+// The run directory a checkpoint directory belongs to (the nearest one above it holding config.yaml).
+std::filesystem::path run_of_checkpoint(const std::filesystem::path& checkpoint);
+
 // True when path looks like a run directory (config.yaml + checkpoints/) or a checkpoint directory.
 bool is_run_or_checkpoint(const std::filesystem::path& path);
 

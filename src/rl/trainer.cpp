@@ -75,7 +75,7 @@ class Training {
            state_.env_steps >= config_.schedule.learning_starts;
   }
   double learning_rate(double initial) const;
-  double evaluate();
+  EvaluationScore evaluate();
   void save_checkpoints(bool improved, bool evaluated);
   std::string at_env_step() const {
     return fmt::format("epoch {}, env step {}", state_.epoch + 1, state_.env_steps + 1);
@@ -312,11 +312,11 @@ void Training::update_once() {
 }
 
 // The periodic evaluation that picks checkpoints/best (policy_evaluation.hpp), seeded per epoch.
-double Training::evaluate() {
-  const std::uint64_t seed = io::derive_seed(config_.run.seed, 100 + static_cast<std::uint64_t>(state_.epoch));
-  return mean_deterministic_return(agent_, *eval_env_, {config_.evaluation.episodes, config_.evaluation.episode_steps,
-                                                        seed, state_.epoch},
-                                   guard_);
+EvaluationScore Training::evaluate() {
+  const std::uint64_t seed = periodic_evaluation_seed(config_.run.seed, state_.epoch);
+  return deterministic_evaluation(agent_, *eval_env_, {config_.evaluation.episodes, config_.evaluation.episode_steps,
+                                                       seed, state_.epoch},
+                                  guard_);
 }
 
 void Training::end_epoch() {
@@ -326,7 +326,8 @@ void Training::end_epoch() {
   state_.epoch += 1;
   state_.wall_s += epoch_wall_s;
   const bool evaluation_due = eval_env_ && state_.epoch % config_.evaluation.every_episodes == 0;
-  const double eval_return = evaluation_due ? evaluate() : kNaN;
+  const EvaluationScore score = evaluation_due ? evaluate() : EvaluationScore{kNaN, kNaN};
+  const double eval_return = score.mean_return;
 
   EpochRow row;
   row.epoch = state_.epoch;
@@ -336,6 +337,7 @@ void Training::end_epoch() {
   row.steps_per_s = epoch_wall_s > 0.0 ? schedule_.steps_per_epoch() / epoch_wall_s : kNaN;
   epoch_.fill(row);
   row.eval_return = eval_return;
+  row.eval_success = score.success_rate;
   progress_rows_.push_back(progress_row_text(row));
   write_progress(options_.run_dir, progress_rows_, port_names_);
 

@@ -8,6 +8,7 @@ etank_add_test(rl_config_test
   LIBS etank_config etank_rl_data)
 etank_add_test(rl_unit_test
   SOURCES learner_test.cpp checkpoint_test.cpp trainer_test.cpp trainer_guard_test.cpp epoch_stats_test.cpp
+          evaluation_replay_test.cpp
   LIBS etank_rl)
 etank_use_torch_pch(rl_unit_test)
 if(TARGET etank_sim)

@@ -88,12 +88,12 @@ TEST_F(TrainerTest, ATankWithPortsLogsEachPortsEnergyPerEpoch) {
   options.make_env = [](int steps) { return std::make_unique<testing_support::ToyEnv>(steps, /*ported=*/true); };
   train(testing_support::toy_train_config(2), options);
   const io::CsvTable table = progress("ported");
-  ASSERT_EQ(table.header.size(), 18u);
-  EXPECT_EQ(table.header[16], "epoch_energy_spent_push");
-  EXPECT_EQ(table.header[17], "epoch_energy_spent_pull");
+  ASSERT_EQ(table.header.size(), 19u);
+  EXPECT_EQ(table.header[17], "epoch_energy_spent_push");
+  EXPECT_EQ(table.header[18], "epoch_energy_spent_pull");
   ASSERT_EQ(table.rows.size(), 2u);
   for (const auto& row : table.rows) {
-    const double push = std::stod(row[16]), pull = std::stod(row[17]);
+    const double push = std::stod(row[17]), pull = std::stod(row[18]);
     // Exploration moves both ways, so both ports spend; together they are the epoch's energy.
     EXPECT_GT(push, 0.0);
     EXPECT_GT(pull, 0.0);
@@ -101,7 +101,7 @@ TEST_F(TrainerTest, ATankWithPortsLogsEachPortsEnergyPerEpoch) {
   }
   // The paper's single tank keeps the header it had.
   run(testing_support::toy_train_config(1), "plain");
-  EXPECT_EQ(progress("plain").header.size(), 16u);
+  EXPECT_EQ(progress("plain").header.size(), 17u);
 }
 
 TEST_F(TrainerTest, InterleavedUpdatesSpreadOverTheRollout) {
