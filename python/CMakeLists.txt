@@ -36,7 +36,7 @@ target_compile_definitions(etank_python PRIVATE ETANK_VERSION="${PROJECT_VERSION
 # libtorch into a Python process that may hold PyTorch's own (two copies of the same symbols), so it never
 # touches torch's threads; MuJoCo's handlers and (on request) OpenBLAS's threads are set as the CLI sets them.
 target_sources(etank_python PRIVATE ${PROJECT_SOURCE_DIR}/src/runtime/process.cpp ${PROJECT_SOURCE_DIR}/src/runtime/blas.cpp)
-target_link_libraries(etank_python PRIVATE etank_stack mujoco::mujoco ${CMAKE_DL_LIBS} etank_warnings)
+target_link_libraries(etank_python PRIVATE etank_stack etank_render mujoco::mujoco ${CMAKE_DL_LIBS} etank_warnings)
 # Installed beside the package, the module finds the libraries in <prefix>/lib.
 file(RELATIVE_PATH etank_python_to_lib "/${ETANK_INSTALL_PYTHONDIR}" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(etank_python PROPERTIES INSTALL_RPATH "$ORIGIN/${etank_python_to_lib}")

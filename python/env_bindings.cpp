@@ -1,7 +1,11 @@
-// The environments in Python: Env (reset/step with numpy arrays and an info dict of every joule) as the registry
-// composes them for the CLI, with the tank modes and force fields by name.
+// The environments in Python: Env (reset/step with numpy arrays and an info dict of every joule, and frames of
+// the scene through render/) as the registry composes them for the CLI, with the tank modes and force fields by
+// name.
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -12,7 +16,10 @@
 
 #include "bindings.hpp"
 #include "core/env.hpp"
+#include "io/error.hpp"
+#include "render/scene_renderer.hpp"
 #include "sim/model.hpp"
+#include "sim/mujoco_env.hpp"
 #include "stack/registry.hpp"
 #include "tank/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
@@ -61,16 +68,55 @@ py::dict info_dict(const core::StepInfo& info, const core::EnvSpec& spec) {
   return d;
 }
 
-// One environment stack (task + tank mode + wrappers) as the registry composes it for the CLI.
+// What render() draws: the scene as a camera sees it, with (overlay) the tank gauge and the step's energy over
+// it, as `etank evaluate --video` draws its frames.
+struct RenderOptions {
+  render::FrameSize size;
+  std::string camera;  // SceneOptions::camera: empty for the model's first camera
+  bool overlay = true;
+};
+
+// The figures of the latest reset or step that a frame's overlay shows.
+struct FrameFigures {
+  int step = 0;
+  double energy_spent_j = 0.0;
+  double tank_level_j = 0.0;
+  bool tank_depleted = false;
+  double torque_norm_nm = 0.0;
+};
+
+double norm(std::span<const double> values) {
+  double sum = 0.0;
+  for (double v : values) sum += v * v;
+  return std::sqrt(sum);
+}
+
+const sim::MujocoEnv& mujoco_env_of(core::Env& env) {
+  const auto* mujoco = dynamic_cast<const sim::MujocoEnv*>(&env.unwrapped());
+  if (mujoco == nullptr) throw UserError(fmt::format("environment '{}' has no MuJoCo model to render", env.spec().name));
+  return *mujoco;
+}
+
+// One environment stack (task + tank mode + wrappers) as the registry composes it for the CLI, and its renderer
+// when frames are asked for.
 class Env {
  public:
-  explicit Env(std::unique_ptr<core::Env> env) : env_(std::move(env)) {}
+  Env(std::unique_ptr<core::Env> env, std::string tank_mode, const std::optional<RenderOptions>& rendering)
+      : env_(std::move(env)), mujoco_(mujoco_env_of(*env_)), tank_mode_(std::move(tank_mode)) {
+    if (!rendering) return;
+    overlay_ = rendering->overlay;
+    render::SceneOptions scene;
+    scene.size = rendering->size;
+    scene.camera = rendering->camera;
+    renderer_ = std::make_unique<render::SceneRenderer>(mujoco_.model(), scene);  // UserError → ValueError
+  }
 
   const core::EnvSpec& spec() const { return env_->spec(); }
 
   py::tuple reset(const py::object& seed) {
     const std::optional<std::uint64_t> s = seed_of(seed);
     const core::ResetResult r = env_->reset(s);
+    remember(0, r.info);
     return py::make_tuple(copy_of(r.observation), info_dict(r.info, env_->spec()));
   }
 
@@ -81,18 +127,67 @@ class Env {
       py::gil_scoped_release release;  // MuJoCo's substeps need no Python: other threads may run
       r = env_->step(span_of(a));
     }
+    remember(figures_.step + 1, r.info);
     return py::make_tuple(copy_of(r.observation), r.reward, r.terminated, r.truncated,
                           info_dict(r.info, env_->spec()));
   }
 
+  // The current state as an H x W x 3 uint8 array (rows top-down), a copy the next frame does not touch.
+  py::array_t<std::uint8_t> render() {
+    if (!renderer_) throw py::value_error("render: this environment was made without render_mode=\"rgb_array\"");
+    const render::FrameOverlay overlay = overlay_ ? frame_overlay() : render::FrameOverlay{};
+    std::span<const std::uint8_t> rgb;
+    {
+      py::gil_scoped_release release;  // a frame takes milliseconds on the CPU renderer: other threads may run
+      rgb = renderer_->render(mujoco_.data(), overlay);
+    }
+    const render::FrameSize size = renderer_->size();
+    py::array_t<std::uint8_t> frame({size.height, size.width, 3});
+    std::copy(rgb.begin(), rgb.end(), frame.mutable_data());
+    return frame;
+  }
+
+  std::optional<std::string> camera_name() const {
+    if (!renderer_) return std::nullopt;
+    return renderer_->camera_name();
+  }
+
  private:
+  void remember(int step, const core::StepInfo& info) {
+    figures_ = {step, info.energy_spent_j, info.tank_level_j, info.tank_depleted, norm(info.tau)};
+  }
+
+  // As the CLI's videos (experiments/rollout_video.cpp) without the policy, which Python does not name.
+  render::FrameOverlay frame_overlay() const {
+    render::FrameOverlay overlay;
+    overlay.title = fmt::format("{} | tank {}", env_->spec().name, tank_mode_);
+    overlay.lines = {
+        {"t", fmt::format("{:.2f} s", figures_.step * env_->spec().control_dt_s)},
+        {"step", fmt::format("{}", figures_.step)},
+        {"spent e^_k", fmt::format("{:.4f} J", figures_.energy_spent_j)},
+    };
+    if (mujoco_.gate_enabled()) overlay.lines.emplace_back("tank e_k", fmt::format("{:.4f} J", figures_.tank_level_j));
+    overlay.lines.emplace_back("|tau|", fmt::format("{:.3f} N.m", figures_.torque_norm_nm));
+    if (mujoco_.gate_enabled()) {
+      overlay.gauge = render::TankGauge{figures_.tank_level_j, mujoco_.energy_tank().config().initial_energy_j,
+                                        figures_.tank_depleted};
+    }
+    return overlay;
+  }
+
   std::unique_ptr<core::Env> env_;
+  const sim::MujocoEnv& mujoco_;
+  std::string tank_mode_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  bool overlay_ = true;
+  FrameFigures figures_;
 };
 
 std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_mode, const TankArguments& tank,
                               const py::object& tank_ports, std::optional<int> max_episode_steps,
                               std::optional<std::string> force, std::optional<std::string> periodic_force,
-                              double passivity_tolerance_j, std::optional<std::string> model_file) {
+                              double passivity_tolerance_j, std::optional<std::string> model_file,
+                              const std::optional<RenderOptions>& rendering) {
   stack::EnvConfig config;
   config.name = name;
   config.tank_mode = tank::parse_tank_mode(tank_mode);
@@ -107,7 +202,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_m
   config.passivity_tolerance_j = passivity_tolerance_j;
   config.max_episode_steps = max_episode_steps;
   if (model_file) config.model_file = *model_file;
-  return std::make_unique<Env>(stack::make_env(config));
+  return std::make_unique<Env>(stack::make_env(config), std::string(tank::to_string(config.tank_mode)), rendering);
 }
 
 }  // namespace
@@ -116,12 +211,11 @@ void bind_envs(py::module_& m) {
   py::class_<Env>(m, "Env")
       .def("reset", &Env::reset, py::arg("seed") = py::none())
       .def("step", &Env::step, py::arg("action"))
+      .def("render", &Env::render)
+      .def_property_readonly("camera_name", &Env::camera_name)
       .def_property_readonly("name", [](const Env& e) { return e.spec().name; })
       .def_property_readonly("observation_size", [](const Env& e) { return e.spec().observation_size; })
       .def_property_readonly("action_size", [](const Env& e) { return e.spec().action_size; })
-      .def_property_readonly("reward_range", [](const Env& e) {
-        return py::make_tuple(e.spec().reward_min, e.spec().reward_max);
-      })
       .def_property_readonly("physics_dt_s", [](const Env& e) { return e.spec().physics_dt_s; })
       .def_property_readonly("control_dt_s", [](const Env& e) { return e.spec().control_dt_s; })
       .def_property_readonly("max_episode_steps", [](const Env& e) { return e.spec().max_episode_steps; })
@@ -136,17 +230,23 @@ void bind_envs(py::module_& m) {
          const std::string& smooth_profile, std::optional<double> power_limit_w, std::optional<double> refill_stop_j,
          const py::object& tank_ports, std::optional<int> max_episode_steps, std::optional<std::string> force,
          std::optional<std::string> periodic_force, double passivity_tolerance_j,
-         std::optional<std::string> model_file) {
+         std::optional<std::string> model_file, std::optional<std::pair<int, int>> render_size,
+         const std::string& camera, bool render_overlay) {
+        std::optional<RenderOptions> rendering;
+        if (render_size) rendering = RenderOptions{{render_size->first, render_size->second}, camera, render_overlay};
         return make_env(name, tank_mode,
                             {initial_energy_j, threshold_j, rule, max_energy_j, smooth_band_j, smooth_profile,
                              power_limit_w, refill_stop_j},
                             tank_ports, max_episode_steps, std::move(force), std::move(periodic_force),
-                            passivity_tolerance_j, std::move(model_file));
+                            passivity_tolerance_j, std::move(model_file), rendering);
       },
       py::kw_only(), py::arg("name"), py::arg("tank_mode"), py::arg("initial_energy_j"), py::arg("threshold_j"),
       py::arg("rule"), py::arg("max_energy_j"), py::arg("smooth_band_j"), py::arg("smooth_profile"),
       py::arg("power_limit_w"), py::arg("refill_stop_j"), py::arg("tank_ports"), py::arg("max_episode_steps"),
-      py::arg("force"), py::arg("periodic_force"), py::arg("passivity_tolerance_j"), py::arg("model_file"));
+      py::arg("force"), py::arg("periodic_force"), py::arg("passivity_tolerance_j"), py::arg("model_file"),
+      py::arg("render_size"), py::arg("camera"), py::arg("render_overlay"),
+      "An environment stack; with render_size (width, height) it renders frames (render()) from `camera` "
+      "(empty: the model's first), with the tank gauge and the step's energy over them if render_overlay.");
   m.def("env_names", &stack::known_env_names);
   m.def("tank_modes", [] {
     std::vector<std::string> names;

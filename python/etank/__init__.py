@@ -12,14 +12,18 @@
     env = etank.make("pendulum", tank_mode="inference", initial_energy_j=2.0, max_episode_steps=200)
     obs, info = env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step(action)
+    # with gymnasium installed, every task is registered as etank/<Task>-v0 when etank is imported
+    env = gymnasium.make("etank/Pendulum-v0", tank_mode="inference", initial_energy_j=2.0, render_mode="rgb_array")
+    frame = env.render()                       # H x W x 3 uint8, the tank gauge drawn over the scene
 
     policy = etank.Passivized(my_torque_policy, initial_energy_j=2.0)   # gates torques from joint positions
 
 The same C++ code as the `etank` CLI runs underneath: an episode's energy books are the CLI's to the last bit.
-Bad arguments raise ValueError. Importing the module sets MuJoCo's error and warning handlers (errors raise,
-nothing reads standard input or writes MUJOCO_LOG.TXT). It does not link libtorch, so torch's threads (and a
-PyTorch the host imports) are the host's; OpenBLAS's threads change only if initialize_process(blas_threads=N)
-asks.
+Bad arguments raise ValueError. Without gymnasium, etank.make's environments keep the same API on a class of
+their own (spaces with shape, dtype, bounds, sample and contains; np_random seeded as Gymnasium seeds it).
+Importing the module sets MuJoCo's error and warning handlers (errors raise, nothing reads standard input or
+writes MUJOCO_LOG.TXT). It does not link libtorch, so torch's threads (and a PyTorch the host imports) are the
+host's; OpenBLAS's threads change only if initialize_process(blas_threads=N) asks.
 """
 from ._etank import (  # noqa: F401  (the public names)
     EnergyTank,
@@ -32,10 +36,11 @@ from ._etank import (  # noqa: F401  (the public names)
     initialize_process,
     tank_modes,
 )
-from .envs import Env, make  # noqa: F401
+from .envs import Env, gymnasium_id, make, register_gymnasium_ids  # noqa: F401
 from .passivize import Passivized  # noqa: F401
 
 initialize_process()
+register_gymnasium_ids()  # after the handlers: it reads each task's time limit from its model
 
 __all__ = [
     "EnergyTank",
@@ -45,8 +50,10 @@ __all__ = [
     "TaskEnergyEstimator",
     "asset_directory",
     "env_names",
+    "gymnasium_id",
     "initial_energy_above",
     "initialize_process",
     "make",
+    "register_gymnasium_ids",
     "tank_modes",
 ]
