@@ -56,13 +56,35 @@ install(TARGETS etank_python LIBRARY DESTINATION ${ETANK_INSTALL_PYTHONDIR})
 install(FILES ${etank_python_sources} DESTINATION ${ETANK_INSTALL_PYTHONDIR})
 
 # pytest, one CTest test per file; no cache or bytecode written into the source tree.
+# The Gymnasium tests run once more against each Gymnasium at hand: the stand-in in tests/gymnasium_standin
+# (Gymnasium is no Debian package, so CI has no other), and a real source tree when ETANK_GYMNASIUM_SOURCES names
+# the directory holding its gymnasium/ package (Debian's python3-cloudpickle and python3-typing-extensions too).
+set(ETANK_GYMNASIUM_SOURCES "" CACHE PATH "A Gymnasium source tree the Python tests also run against (optional)")
 if(ETANK_BUILD_TESTS)
+  function(etank_add_python_test name test_file python_path)
+    add_test(NAME ${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${test_file})
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1;ETANK_ASSETS=${ETANK_ASSET_DIR};ETANK_BINARY=$<TARGET_FILE:etank>")
+  endfunction()
+  set(etank_python_path ${CMAKE_BINARY_DIR}/python)
+  set(gymnasium_flavours standin)
+  set(gymnasium_path_standin ${CMAKE_CURRENT_SOURCE_DIR}/tests/gymnasium_standin)
+  if(ETANK_GYMNASIUM_SOURCES)
+    list(APPEND gymnasium_flavours gymnasium)
+    set(gymnasium_path_gymnasium ${ETANK_GYMNASIUM_SOURCES})
+  endif()
   file(GLOB etank_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(test_file IN LISTS etank_python_tests)
     get_filename_component(test_name ${test_file} NAME_WE)
-    add_test(NAME Python.${test_name}
-             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
-    set_tests_properties(Python.${test_name} PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;ETANK_ASSETS=${ETANK_ASSET_DIR};ETANK_BINARY=$<TARGET_FILE:etank>")
+    # the registry's tests need a Gymnasium: only their variants below run them
+    if(NOT test_name STREQUAL "test_gymnasium_registry")
+      etank_add_python_test(Python.${test_name} ${test_file} ${etank_python_path})
+    endif()
+    if(test_name MATCHES "^test_gymnasium_")
+      foreach(flavour IN LISTS gymnasium_flavours)
+        etank_add_python_test(Python.${test_name}.${flavour} ${test_file}
+                              "${gymnasium_path_${flavour}}:${etank_python_path}")
+      endforeach()
+    endif()
   endforeach()
 endif()

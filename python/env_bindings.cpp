@@ -101,8 +101,12 @@ const sim::MujocoEnv& mujoco_env_of(core::Env& env) {
 // when frames are asked for.
 class Env {
  public:
-  Env(std::unique_ptr<core::Env> env, std::string tank_mode, const std::optional<RenderOptions>& rendering)
-      : env_(std::move(env)), mujoco_(mujoco_env_of(*env_)), tank_mode_(std::move(tank_mode)) {
+  Env(std::unique_ptr<core::Env> env, std::string tank_mode, std::optional<int> max_episode_steps,
+      const std::optional<RenderOptions>& rendering)
+      : env_(std::move(env)),
+        mujoco_(mujoco_env_of(*env_)),
+        tank_mode_(std::move(tank_mode)),
+        max_episode_steps_(max_episode_steps.value_or(env_->spec().max_episode_steps)) {
     if (!rendering) return;
     overlay_ = rendering->overlay;
     render::SceneOptions scene;
@@ -112,6 +116,8 @@ class Env {
   }
 
   const core::EnvSpec& spec() const { return env_->spec(); }
+  // The stack's time limit: the spec's is the task's own, which the TimeLimit wrapper does not rewrite.
+  int max_episode_steps() const { return max_episode_steps_; }
 
   py::tuple reset(const py::object& seed) {
     const std::optional<std::uint64_t> s = seed_of(seed);
@@ -178,6 +184,7 @@ class Env {
   std::unique_ptr<core::Env> env_;
   const sim::MujocoEnv& mujoco_;
   std::string tank_mode_;
+  int max_episode_steps_;
   std::unique_ptr<render::SceneRenderer> renderer_;
   bool overlay_ = true;
   FrameFigures figures_;
@@ -202,7 +209,8 @@ std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_m
   config.passivity_tolerance_j = passivity_tolerance_j;
   config.max_episode_steps = max_episode_steps;
   if (model_file) config.model_file = *model_file;
-  return std::make_unique<Env>(stack::make_env(config), std::string(tank::to_string(config.tank_mode)), rendering);
+  return std::make_unique<Env>(stack::make_env(config), std::string(tank::to_string(config.tank_mode)),
+                               max_episode_steps, rendering);
 }
 
 }  // namespace
@@ -218,7 +226,7 @@ void bind_envs(py::module_& m) {
       .def_property_readonly("action_size", [](const Env& e) { return e.spec().action_size; })
       .def_property_readonly("physics_dt_s", [](const Env& e) { return e.spec().physics_dt_s; })
       .def_property_readonly("control_dt_s", [](const Env& e) { return e.spec().control_dt_s; })
-      .def_property_readonly("max_episode_steps", [](const Env& e) { return e.spec().max_episode_steps; })
+      .def_property_readonly("max_episode_steps", &Env::max_episode_steps)
       .def_property_readonly("joint_count", [](const Env& e) { return e.spec().joint_count; })
       .def_property_readonly("metric_names", [](const Env& e) { return e.spec().metric_names; })
       .def_property_readonly("tank_port_names", [](const Env& e) { return e.spec().tank_port_names; });

@@ -14,6 +14,7 @@ def test_known_names_and_modes():
 
 def test_reset_and_step_follow_gymnasium():
     env = etank.make("pendulum", max_episode_steps=3)
+    assert env.max_episode_steps == 3 and etank.make("pendulum").max_episode_steps == 500
     obs, info = env.reset(seed=0)
     assert isinstance(obs, np.ndarray) and obs.shape == (env.observation_size,) == (3,)
     assert obs.dtype == np.float64 and info["energy_spent_j"] == 0.0
@@ -75,27 +76,47 @@ def test_inference_mode_gates_after_depletion_and_extended_modes_change_the_cont
     ({"passivity_tolerance_j": -1.0}, "passivity_tolerance_j"),
     ({"passivity_tolerance_j": math.nan}, "passivity_tolerance_j"),
     ({"model_file": "no_such_model.xml"}, "no_such_model.xml"),
+    ({"tank": {"initial_energy_j": 1.0}}, "unknown keyword 'tank'"),  # the tank's keywords are make's own
+    ({"tank_mode": 3}, "tank_mode: expected a string"),
+    ({"initial_energy_j": "2"}, "initial_energy_j: expected a number"),
+    ({"max_episode_steps": True}, "max_episode_steps"),
+    ({"render_mode": "human"}, "render_mode 'human'"),
+    ({"render_mode": "rgb_array", "render_size": (0, 48)}, "render_size"),
+    ({"render_mode": "rgb_array", "render_size": "64x48"}, "render_size"),
+    ({"render_mode": "rgb_array", "camera": "nowhere"}, "nowhere"),
+    ({"render_mode": "rgb_array", "render_size": (100000, 100)}, "100000"),
+    ({"render_overlay": "yes"}, "render_overlay"),
 ])
-def test_bad_arguments_raise_value_error(kwargs, message):
-    with pytest.raises(ValueError, match=message):
+def test_bad_arguments_raise_a_one_line_value_error(kwargs, message):
+    with pytest.raises(ValueError, match=message) as error:
         etank.make(**kwargs)
+    assert "\n" not in str(error.value)
 
 
 @pytest.mark.parametrize("action", [[0.1, 0.2], [], np.zeros((1, 1)), "a", None, [math.nan], [math.inf]])
-def test_bad_actions_raise_value_error_and_the_env_goes_on(action):
+def test_bad_actions_raise_a_one_line_value_error_and_the_env_goes_on(action):
     env = etank.make("pendulum")
     env.reset(seed=0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="action") as error:
         env.step(action)
+    assert "\n" not in str(error.value)
     obs, *_ = env.step(np.array([0.0], dtype=np.float32))
     assert np.all(np.isfinite(obs))
 
 
-@pytest.mark.parametrize("seed", [-1, 2**64, 1.5, "0", True])
-def test_bad_seeds_raise_value_error(seed):
+@pytest.mark.parametrize("seed", [-1, 2**64, 1.5, "0", True, np.float64(1.0)])
+def test_bad_seeds_raise_value_error_and_leave_the_random_streams_alone(seed):
     env = etank.make("pendulum")
+    env.reset(seed=4)
+    before = env.np_random.bit_generator.state
     with pytest.raises(ValueError, match="seed"):
         env.reset(seed=seed)
+    assert env.np_random.bit_generator.state == before
+
+
+def test_numpy_integer_seeds_are_seeds():
+    env = etank.make("pendulum")
+    assert np.array_equal(env.reset(seed=np.uint64(2**64 - 1))[0], env.reset(seed=2**64 - 1)[0])
 
 
 def test_reset_without_seed_continues_the_stream_and_largest_seed_is_accepted():
