@@ -91,6 +91,13 @@ double norm(std::span<const double> values) {
   return std::sqrt(sum);
 }
 
+render::SceneOptions scene_options(const RenderOptions& rendering) {
+  render::SceneOptions scene;
+  scene.size = rendering.size;
+  scene.camera = rendering.camera;
+  return scene;
+}
+
 const sim::MujocoEnv& mujoco_env_of(core::Env& env) {
   const auto* mujoco = dynamic_cast<const sim::MujocoEnv*>(&env.unwrapped());
   if (mujoco == nullptr) throw UserError(fmt::format("environment '{}' has no MuJoCo model to render", env.spec().name));
@@ -102,18 +109,12 @@ const sim::MujocoEnv& mujoco_env_of(core::Env& env) {
 class Env {
  public:
   Env(std::unique_ptr<core::Env> env, std::string tank_mode, std::optional<int> max_episode_steps,
-      const std::optional<RenderOptions>& rendering)
+      std::optional<RenderOptions> rendering)
       : env_(std::move(env)),
         mujoco_(mujoco_env_of(*env_)),
         tank_mode_(std::move(tank_mode)),
-        max_episode_steps_(max_episode_steps.value_or(env_->spec().max_episode_steps)) {
-    if (!rendering) return;
-    overlay_ = rendering->overlay;
-    render::SceneOptions scene;
-    scene.size = rendering->size;
-    scene.camera = rendering->camera;
-    renderer_ = std::make_unique<render::SceneRenderer>(mujoco_.model(), scene);  // UserError → ValueError
-  }
+        max_episode_steps_(max_episode_steps.value_or(env_->spec().max_episode_steps)),
+        rendering_(std::move(rendering)) {}
 
   const core::EnvSpec& spec() const { return env_->spec(); }
   // The stack's time limit: the spec's is the task's own, which the TimeLimit wrapper does not rewrite.
@@ -138,10 +139,13 @@ class Env {
                           info_dict(r.info, env_->spec()));
   }
 
-  // The current state as an H x W x 3 uint8 array (rows top-down), a copy the next frame does not touch.
+  // The current state as an H x W x 3 uint8 array (rows top-down), a copy the next frame does not touch. The
+  // renderer (an OpenGL context) is made by the first frame: environments made for frames and never rendered
+  // (Stable-Baselines3's make_vec_env asks every one for rgb_array) cost nothing and need no OpenGL.
   py::array_t<std::uint8_t> render() {
-    if (!renderer_) throw py::value_error("render: this environment was made without render_mode=\"rgb_array\"");
-    const render::FrameOverlay overlay = overlay_ ? frame_overlay() : render::FrameOverlay{};
+    if (!rendering_) throw py::value_error("render: this environment was made without render_mode=\"rgb_array\"");
+    if (!renderer_) renderer_ = std::make_unique<render::SceneRenderer>(mujoco_.model(), scene_options(*rendering_));
+    const render::FrameOverlay overlay = rendering_->overlay ? frame_overlay() : render::FrameOverlay{};
     std::span<const std::uint8_t> rgb;
     {
       py::gil_scoped_release release;  // a frame takes milliseconds on the CPU renderer: other threads may run
@@ -151,11 +155,6 @@ class Env {
     py::array_t<std::uint8_t> frame({size.height, size.width, 3});
     std::copy(rgb.begin(), rgb.end(), frame.mutable_data());
     return frame;
-  }
-
-  std::optional<std::string> camera_name() const {
-    if (!renderer_) return std::nullopt;
-    return renderer_->camera_name();
   }
 
  private:
@@ -185,8 +184,8 @@ class Env {
   const sim::MujocoEnv& mujoco_;
   std::string tank_mode_;
   int max_episode_steps_;
-  std::unique_ptr<render::SceneRenderer> renderer_;
-  bool overlay_ = true;
+  std::optional<RenderOptions> rendering_;
+  std::unique_ptr<render::SceneRenderer> renderer_;  // made by the first frame
   FrameFigures figures_;
 };
 
@@ -220,7 +219,6 @@ void bind_envs(py::module_& m) {
       .def("reset", &Env::reset, py::arg("seed") = py::none())
       .def("step", &Env::step, py::arg("action"))
       .def("render", &Env::render)
-      .def_property_readonly("camera_name", &Env::camera_name)
       .def_property_readonly("name", [](const Env& e) { return e.spec().name; })
       .def_property_readonly("observation_size", [](const Env& e) { return e.spec().observation_size; })
       .def_property_readonly("action_size", [](const Env& e) { return e.spec().action_size; })

@@ -131,7 +131,6 @@ class Env(_Base):
         self.joint_count = core_env.joint_count
         self.metric_names = list(core_env.metric_names)
         self.tank_port_names = list(core_env.tank_port_names)
-        self.camera_name = core_env.camera_name
         self.observation_space = _Space(-np.inf, np.inf, shape=(self.observation_size,), dtype=np.float64)
         self.action_space = _Space(-1.0, 1.0, shape=(self.action_size,), dtype=np.float64)
         self._seeded = False
@@ -157,7 +156,8 @@ class Env(_Base):
 
     def render(self):
         """The current state as an H x W x 3 uint8 array with render_mode="rgb_array"; None (with a warning)
-        without a render mode, as Gymnasium's environments do."""
+        without a render mode, as Gymnasium's environments do. The first frame makes the renderer: ValueError
+        for an unknown camera, a size beyond the model's offscreen buffer, or no OpenGL."""
         if self.render_mode is None:
             warnings.warn(f"{self!r}.render(): no render_mode was given to make (render_mode=\"rgb_array\" "
                           "renders frames)", stacklevel=2)
@@ -206,7 +206,8 @@ def make(name="pendulum", **options):
       --force-periodic texts. passivity_tolerance_j [1e-6]. model_file [None]: another MJCF for the task.
       render_mode [None] or "rgb_array": render() returns frames of render_size (width, height) [(640, 480)]
       from camera [the model's first], with the tank gauge and the step's energy over them unless
-      render_overlay=False, as `etank evaluate --video` films them.
+      render_overlay=False, as `etank evaluate --video` films them. The renderer (OpenGL) is made by the first
+      render(), which is where an unknown camera or a size beyond the model's offscreen buffer is refused.
 
     With gymnasium installed the environment's spec is its etank/<Task>-v0 id with these keywords, so
     env.spec.make() builds the same environment again through gymnasium.make.

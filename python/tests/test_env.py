@@ -83,14 +83,25 @@ def test_inference_mode_gates_after_depletion_and_extended_modes_change_the_cont
     ({"render_mode": "human"}, "render_mode 'human'"),
     ({"render_mode": "rgb_array", "render_size": (0, 48)}, "render_size"),
     ({"render_mode": "rgb_array", "render_size": "64x48"}, "render_size"),
-    ({"render_mode": "rgb_array", "camera": "nowhere"}, "nowhere"),
-    ({"render_mode": "rgb_array", "render_size": (100000, 100)}, "100000"),
     ({"render_overlay": "yes"}, "render_overlay"),
 ])
 def test_bad_arguments_raise_a_one_line_value_error(kwargs, message):
     with pytest.raises(ValueError, match=message) as error:
         etank.make(**kwargs)
     assert "\n" not in str(error.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"camera": "nowhere"}, "nowhere"),
+    ({"render_size": (100000, 100)}, "100000"),
+])
+def test_the_first_frame_refuses_what_the_renderer_cannot_draw_and_a_good_one_follows(kwargs, message):
+    env = etank.make("pendulum", render_mode="rgb_array", **kwargs)  # no OpenGL until a frame is asked for
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=message) as error:
+        env.render()
+    assert "\n" not in str(error.value)
+    assert etank.make("pendulum", render_mode="rgb_array", render_size=(32, 24)).render().shape == (24, 32, 3)
 
 
 @pytest.mark.parametrize("action", [[0.1, 0.2], [], np.zeros((1, 1)), "a", None, [math.nan], [math.inf]])

@@ -136,15 +136,16 @@ def test_step_returns_gymnasiums_five_tuple(env):
 
 
 def test_step_is_deterministic_for_a_seed_and_leaves_np_random_alone(env):
-    # check_step_determinism
+    # check_step_determinism, and (stricter: etank's randomness is its own stream) np_random untouched by step
     env.action_space.seed(123)
     action = env.action_space.sample()
     env.reset(seed=123)
-    first = env.step(action)
     rng = rng_state(env)
+    first = env.step(action)
+    assert rng_state(env) == rng, "step must not draw from np_random"
     env.reset(seed=123)
     again = env.step(action)
-    assert rng_state(env) == rng, "step must not draw from np_random"
+    assert rng_state(env) == rng
     for a, b, what in zip(first, again, ("obs", "reward", "terminated", "truncated", "info")):
         assert same_data(a, b), what
     assert first[3] is False, "an episode must not be truncated after one step"

@@ -2,6 +2,8 @@
 gymnasium.make passes etank's keywords and its TimeLimit is the episodes' one limit; etank.make's spec rebuilds
 the same environment; frames through gymnasium.make. Needs a Gymnasium: CTest runs it against the stand-in in
 gymnasium_standin/ and, when ETANK_GYMNASIUM_SOURCES names one, the real one (which also runs its check_env)."""
+import warnings
+
 import numpy as np
 import pytest
 
@@ -42,7 +44,9 @@ def test_ids_are_the_task_names_in_camel_case():
 
 def test_registering_again_keeps_the_ids_as_they_are():
     before = {i: s for i, s in gymnasium.registry.items() if i.startswith("etank/")}
-    etank.register_gymnasium_ids()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # Gymnasium warns when an id is registered over
+        etank.register_gymnasium_ids()
     assert {i: s for i, s in gymnasium.registry.items() if i.startswith("etank/")} == before
 
 

@@ -3,6 +3,7 @@ called with the registered keywords updated by make's; make's max_episode_steps 
 becomes a TimeLimit around the environment, whose spec is the id's with the keywords it was made with."""
 import dataclasses
 import importlib
+import warnings
 
 
 @dataclasses.dataclass
@@ -24,6 +25,8 @@ registry = {}
 
 
 def register(id, **fields):
+    if id in registry:
+        warnings.warn(f"Overriding environment {id} already in registry.")  # as Gymnasium's logger warns
     registry[id] = EnvSpec(id=id, **fields)
 
 
