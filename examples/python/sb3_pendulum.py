@@ -5,8 +5,10 @@ etank's own SAC (issue 14: the authors' algorithm on our environment).
     PYTHONPATH=<prefix>/lib/python3/dist-packages:<sb3 and gymnasium sources> \\
         python3 examples/python/sb3_pendulum.py --seed 0 --episodes 25 --hidden 64,64 --out runs/sb3/seed_0
 
-Needs SB3 2.2.x and Gymnasium 0.29.x (pure Python; SB3 2.2 is the last to accept Debian's torch 1.13),
-numpy, cloudpickle, pandas. Nothing in etank depends on them: this is an experiment, not part of the product.
+Needs Stable-Baselines3 and Gymnasium (pure Python; SB3 2.4 is the last to accept Debian's torch 1.13), numpy,
+cloudpickle, pandas. Nothing in etank depends on them: this is an experiment, not part of the product. The
+environments are made by their Gymnasium id (etank/Pendulum-v0, registered when etank is imported) through SB3's
+make_vec_env, whose Monitor and DummyVecEnv the authors' trainer used too.
 
 The configuration is zanellar/passive_rl run/pendulum/pendulum_configs.py with mjrlenvs' trainer
 (scripts/train/trainer.py, scripts/env/envutils.py), tank off (φ∞):
@@ -38,9 +40,9 @@ import etank
 try:
     from stable_baselines3 import SAC
     from stable_baselines3.common.callbacks import BaseCallback, EvalCallback
-    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.noise import NormalActionNoise
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+    from stable_baselines3.common.vec_env import VecNormalize
 except ImportError as error:  # the one dependency a user may lack
     sys.exit(f"sb3_pendulum: Stable-Baselines3 is not importable ({error}); put its sources on PYTHONPATH")
 
@@ -68,8 +70,11 @@ def parse_arguments():
 
 
 def normalized(max_episode_steps):
-    env = Monitor(etank.make("pendulum", tank_mode="off", max_episode_steps=max_episode_steps))
-    return VecNormalize(DummyVecEnv([lambda: env]), norm_obs=True, norm_reward=True, clip_obs=1.0, clip_reward=10.0)
+    """Monitor → DummyVecEnv → VecNormalize around etank's Pendulum, tank off, episodes of max_episode_steps (the
+    TimeLimit gymnasium.make puts around it)."""
+    env = make_vec_env("etank/Pendulum-v0", n_envs=1,
+                       env_kwargs={"tank_mode": "off", "max_episode_steps": max_episode_steps})
+    return VecNormalize(env, norm_obs=True, norm_reward=True, clip_obs=1.0, clip_reward=10.0)
 
 
 class UnsyncedEvalCallback(EvalCallback):
@@ -115,6 +120,9 @@ def main():
     os.makedirs(args.out)
     train_env = normalized(TRAINING_EPISODE_STEPS)
     eval_env = normalized(EVAL_EPISODE_STEPS)
+    # SB3 seeds only the training environment; an unseeded one starts from a seed of the OS's entropy, so the
+    # evaluations are pinned to etank's stream from seed 0 (as docs/results/sb3-crosscheck ran them).
+    eval_env.seed(0)
     total_steps = args.episodes * TRAINING_EPISODE_STEPS
     agent = SAC(
         "MlpPolicy", train_env, buffer_size=int(1e6), batch_size=256,
