@@ -43,6 +43,11 @@ std::vector<tank::TankPort> tank_ports_of(const py::handle& ports) {
   }
   std::vector<tank::TankPort> result;
   for (const py::handle item : ports) {
+    // checked before the tuple conversion, whose TypeError would name neither the port nor the expected form
+    if (!py::isinstance<py::sequence>(item) || py::isinstance<py::str>(item)) {
+      throw py::value_error("ports: each port is (name, dofs) or (name, dofs, power_limit_w), got " +
+                            std::string(py::repr(item)));
+    }
     const py::tuple fields = py::tuple(py::reinterpret_borrow<py::object>(item));
     if (fields.size() < 2 || fields.size() > 3 || !py::isinstance<py::str>(fields[0]) ||
         !py::isinstance<py::int_>(fields[1]) || py::isinstance<py::bool_>(fields[1])) {

@@ -84,6 +84,8 @@ def test_inference_mode_gates_after_depletion_and_extended_modes_change_the_cont
     ({"render_mode": "rgb_array", "render_size": (0, 48)}, "render_size"),
     ({"render_mode": "rgb_array", "render_size": "64x48"}, "render_size"),
     ({"render_overlay": "yes"}, "render_overlay"),
+    ({"name": "door", "tank_ports": [5]}, "each port is"),
+    ({"name": "door", "tank_ports": ["arm:7"]}, "each port is"),
 ])
 def test_bad_arguments_raise_a_one_line_value_error(kwargs, message):
     with pytest.raises(ValueError, match=message) as error:
