@@ -124,6 +124,7 @@ core::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
 
 core::StepResult MujocoEnv::step(std::span<const double> action) {
   check_action(action);
+  begin_step(*data_);
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   double delta_e_j = 0.0;
   double port_work_j = 0.0;
@@ -165,6 +166,7 @@ void MujocoEnv::run_substep(std::span<const double> action) {
   }
   substep_delta_e_j_ = tank_.update_with_displacement(substep_tau_, substep_dq_);
   substep_port_work_j_ = substep_port_work_j();
+  end_substep(substep_tau_, substep_dq_);
 }
 
 void MujocoEnv::gate_controls(std::span<double> ctrl) {

@@ -105,6 +105,16 @@ class MujocoEnv : public core::Env {
     (void)data;
     return false;
   }
+  // Bookkeeping a task does at the physics rate or across a step (e.g. the Cheetah's forward velocity and
+  // positive power); both do nothing unless a task overrides them. begin_step sees the state the agent step
+  // starts from; end_substep runs after each substep's tank update with the torque MuJoCo applied to each
+  // accounted joint during the substep and that joint's displacement over it (τ_i·Δq_i is the exact work of
+  // the held torque, what the tank books).
+  virtual void begin_step(const mjData& data) { (void)data; }
+  virtual void end_substep(std::span<const double> joint_torque, std::span<const double> joint_displacement) {
+    (void)joint_torque;
+    (void)joint_displacement;
+  }
 
  private:
   void collect_accounted_joints();
