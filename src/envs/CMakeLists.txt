@@ -4,6 +4,7 @@ add_library(etank_envs
   pendulum.cpp
   door.cpp
   door_expert.cpp
+  cheetah.cpp
   tasks.cpp)
 target_link_libraries(etank_envs PUBLIC etank_sim PRIVATE etank_warnings)
 etank_library(etank_envs COMPONENT sim)

@@ -5,6 +5,7 @@
 
 #include <functional>
 
+#include "envs/cheetah.hpp"
 #include "envs/door.hpp"
 #include "envs/pendulum.hpp"
 #include "io/error.hpp"
@@ -28,6 +29,7 @@ const std::vector<RegisteredTask>& registered_tasks() {
       {"pendulum", kPendulumAsset, make_pendulum},
       {"door", kDoorAsset,
        [](const std::filesystem::path& mjcf, const sim::PhysicsOptions& physics) { return make_door(mjcf, physics); }},
+      {"cheetah", kCheetahAsset, make_cheetah},
   };
   return tasks;
 }
