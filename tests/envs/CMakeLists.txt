@@ -1,6 +1,6 @@
 # The tasks beyond the paper's two (the Pendulum's and the Door's tests live in sim/ and door/).
 etank_add_test(envs_test
-  SOURCES cheetah_env_test.cpp
+  SOURCES cheetah_env_test.cpp cheetah_config_test.cpp
   LIBS etank_stack)
 # Replaces global operator new to count allocations: a binary of its own so no other test is affected.
 etank_add_test(envs_allocation_test
