@@ -8,7 +8,8 @@ env:
   name: cheetah
   force: null
   periodic_force: null
-  passivity_tolerance_j: 1.0e-6
+  passivity_tolerance_j: 1.0e-4 # at rest on its soft contacts E creeps by up to 8e-6 J a step (measured): not a
+                               # violation; a foot the reset noise starts in the floor (r_0 up to 7.6 J) still is
 tank:
   mode: off                    # off | inference | extended_state (extended_termination is refused here)
   initial_energy_j: 1000000000 # e0 [J]: never binding for φ∞ (a random policy spends ~50 kJ per episode)

@@ -19,6 +19,7 @@ TEST(CheetahPreset, HoldsSb3sSacDefaultsAndTheZoosHalfCheetahEntry) {
   const TrainConfig c = load_train_config(kCheetah);
   EXPECT_EQ(c.env.name, "cheetah");
   EXPECT_EQ(c.tank.mode, tank::TankMode::off);
+  EXPECT_DOUBLE_EQ(c.env.passivity_tolerance_j, 1e-4);
   EXPECT_DOUBLE_EQ(c.sac.actor_lr, 3e-4);
   EXPECT_DOUBLE_EQ(c.sac.critic_lr, 3e-4);
   EXPECT_EQ(c.sac.lr_schedule, LrSchedule::constant);

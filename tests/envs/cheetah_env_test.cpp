@@ -242,9 +242,10 @@ std::vector<RawStep> run_raw(const mjData& initial, const std::vector<std::array
   return steps;
 }
 
-// Actuators off: the books add nothing, so r_k is MuJoCo's own ΔE — and the passive cheetah (springs, dampers,
-// soft contacts and limits, Euler at 0.01 s) never gains energy beyond round-off: measured ≤ 5e-9 J per step.
-TEST(CheetahEnergy, WithZeroActionTheResidualIsMujocosEnergyChangeAndNeverPositive) {
+// Actuators off: the books add nothing, so r_k is MuJoCo's own ΔE, along the very trajectory of a plain
+// mj_step loop. This seed starts clear of the floor; the cheetah falls, lands and settles, and the springs,
+// dampers, soft contacts and limits (Euler at 0.01 s) dissipate: r_k <= 5e-9 J at every step (measured).
+TEST(CheetahEnergy, WithZeroActionTheResidualIsMujocosEnergyChange) {
   auto env = make_cheetah_env(tank::UpdateRule::exact);
   double energy_before = env->reset(8).info.mech_energy_j;
   const std::vector<std::array<double, 6>> actions(1000, std::array<double, 6>{});
@@ -266,6 +267,42 @@ TEST(CheetahEnergy, WithZeroActionTheResidualIsMujocosEnergyChangeAndNeverPositi
   RecordProperty("largest_residual_j", ::testing::PrintToString(largest_residual));
   EXPECT_LT(residual_sum, -1.0) << "the fall onto the floor and the dampers dissipate";
   EXPECT_EQ(env->passivity_monitor().violations(), 0u);
+}
+
+// Gymnasium's reset noise (root z ± 0.1 m, every angle ± 0.1 rad) starts a foot inside the floor in about one
+// reset in five (186 of 1000 seeds, up to 8 cm deep); the soft contact pushes it out in the first step and
+// that releases energy MuJoCo's E never held: r_0 up to 7.6 J (86 of 1000 seeds above 1e-6 J). Nothing else
+// makes the passive cheetah gain energy: from a clear start, and after the first step, r_k <= 1e-6 J.
+TEST(CheetahEnergy, OnlyAFootStartingInTheFloorMakesTheZeroActionResidualPositive) {
+  auto env = make_cheetah_env();
+  const std::array<double, 6> zero{};
+  int penetrating_starts = 0, positive_first_steps = 0;
+  double largest_first_j = -1e300, largest_later_j = -1e300;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    env->reset(seed);
+    double deepest_m = 0.0;
+    for (int c = 0; c < env->data().ncon; ++c) deepest_m = std::min(deepest_m, env->data().contact[c].dist);
+    const bool penetrating = deepest_m < 0.0;
+    penetrating_starts += penetrating;
+    for (int k = 0; k < 100; ++k) {
+      const double residual_j = env->step(zero).info.passivity_residual_j;
+      if (k == 0) {
+        largest_first_j = std::max(largest_first_j, residual_j);
+        if (residual_j > 1e-6) {
+          ++positive_first_steps;
+          ASSERT_TRUE(penetrating) << "seed " << seed << ": r_0 = " << residual_j << " J from a clear start";
+        }
+      } else {
+        largest_later_j = std::max(largest_later_j, residual_j);
+        ASSERT_LE(residual_j, 1e-6) << "seed " << seed << ", step " << k;
+      }
+    }
+  }
+  RecordProperty("penetrating_starts", penetrating_starts);
+  RecordProperty("largest_first_step_residual_j", ::testing::PrintToString(largest_first_j));
+  RecordProperty("largest_later_residual_j", ::testing::PrintToString(largest_later_j));
+  EXPECT_GT(positive_first_steps, 0) << "the published noise does start feet in the floor";
+  EXPECT_LT(penetrating_starts, 80) << "about one start in five, not most";
 }
 
 // With random torques, the tank is fed exactly what MuJoCo applied: Δe per step is the raw loop's actuator work
@@ -392,7 +429,8 @@ TEST(CheetahTankModes, ExtendedStateAppendsTheLevelAndTheGateCutsTheMotors) {
       for (double tau : step.info.tau) ASSERT_EQ(tau, 0.0) << "step " << k;
       ASSERT_EQ(step.info.delta_e_j, 0.0);
       ASSERT_EQ(step.info.metrics[1], 0.0);
-      ASSERT_LE(step.info.passivity_residual_j, 1e-6);
+      // At rest on soft contacts E creeps by micro-joules (≤ 8e-6 J per step over 40 gated random episodes).
+      ASSERT_LE(step.info.passivity_residual_j, 1e-4);
     } else if (step.info.tank_depleted) {
       depleted_at = static_cast<int>(k);
     }
