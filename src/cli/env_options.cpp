@@ -77,8 +77,8 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
   command.add_option("--tank-ports", options.tank_ports,
                      described("Named ports sharing the tank's level, each with its own books (energy_spent_NAME "
                                "in the logs) and optional power limit [W]: NAME:DOFS[@WATTS],... naming the "
-                               "environment's joint groups in order (door: arm:7,gripper:2; pendulum: hinge:1), "
-                               "e.g. arm:7@50,gripper:2",
+                               "environment's joint groups in order (door: arm:7,gripper:2; pendulum: hinge:1; "
+                               "cheetah: back:3,front:3), e.g. arm:7@50,gripper:2",
                                set, "tank.ports", "none, one tank over every joint"));
   command.add_option("--force", options.force,
                      described("Constant external force on a body, world frame [N], from agent step STEP on: "

@@ -209,7 +209,8 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
 void add_train_command(CLI::App& app) {
   auto options = std::make_shared<TrainCommandOptions>();
   CLI::App* train = app.add_subcommand("train", "Train SAC with gSDE (Table I presets in configs/)");
-  train->add_option("--config", options->config_path, "YAML config (configs/pendulum.yaml, configs/door.yaml)");
+  train->add_option("--config", options->config_path,
+                    "YAML config (configs/pendulum.yaml, configs/door.yaml, configs/cheetah.yaml)");
   train->add_option("--out", options->out, "Run directory to create");
   train->add_option("--resume", options->resume, "Continue the run in this directory from its latest checkpoint");
   train->add_option("--seed", options->seed, "Random seed (overrides run.seed)")->check(seed_value());
