@@ -4,7 +4,8 @@
 // (back thigh, shin, foot; front thigh, shin, foot), Euler physics at 0.01 s, 5 substeps per action (20 Hz),
 // 1000 steps per episode, never terminal. Gymnasium's defaults throughout:
 //   reset:       every qpos coordinate (root x too) + U(−0.1, 0.1), every qvel + N(0, 0.1²)
-//                (reset_noise_scale 0.1)
+//                (reset_noise_scale 0.1). Kept as published although about one start in five has a foot inside
+//                the floor: the contact pushes it out in the first step, a positive passivity residual (tests/envs)
 //   observation: qpos without root x (8), then qvel (9): 17 values
 //   reward:      ẋ − 0.1 ‖u‖² (forward_reward_weight 1, ctrl_cost_weight 0.1), ẋ = (x_{k+1} − x_k) / 0.05 s the
 //                torso's forward velocity over the step, u the control MuJoCo applied (τ_i / gear_i, averaged
