@@ -3,6 +3,7 @@ find_package(fmt REQUIRED)
 add_library(etank_envs
   pendulum.cpp
   door.cpp
+  door_robosuite.cpp
   door_expert.cpp
   tasks.cpp)
 target_link_libraries(etank_envs PUBLIC etank_sim PRIVATE etank_warnings)

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "envs/door.hpp"
+#include "envs/door_robosuite.hpp"
 #include "envs/pendulum.hpp"
 #include "io/error.hpp"
 #include "sim/model.hpp"
@@ -28,6 +29,7 @@ const std::vector<RegisteredTask>& registered_tasks() {
       {"pendulum", kPendulumAsset, make_pendulum},
       {"door", kDoorAsset,
        [](const std::filesystem::path& mjcf, const sim::PhysicsOptions& physics) { return make_door(mjcf, physics); }},
+      {"door_robosuite", kDoorRobosuiteAsset, make_door_robosuite},
   };
   return tasks;
 }

@@ -4,6 +4,7 @@ add_library(etank_sim
   model.cpp
   transducer.cpp
   joint_velocity_transducer.cpp
+  robosuite_joint_velocity.cpp
   mujoco_env.cpp
   mujoco_env_checks.cpp)
 # The installed assets are found relative to the installed library; the source tree's are the build tree's.

@@ -109,6 +109,7 @@ core::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   clear_external_wrenches();
   reset_state(*data_, rng_);
   mj_forward(model_.get(), data_.get());
+  transducer_->reset();
   tank_.reset();
   monitor_.reset();
   storage_j_ = mechanical_energy_j() + tank_.level_change_j();

@@ -19,6 +19,9 @@ class Transducer {
   // Writes model.nu actuator controls for this substep. Must not allocate (called at the physics rate).
   virtual void compute_controls(const mjModel& model, const mjData& data, std::span<const double> action,
                                 std::span<double> ctrl) = 0;
+  // Called at every environment reset, before the first substep: a transducer with memory (an integral term,
+  // a gripper command integrated over substeps) starts each episode afresh. Stateless ones need nothing.
+  virtual void reset() {}
 };
 
 // action → ctrl one to one: the normalised action is the actuator control, and MuJoCo applies gear,
