@@ -17,6 +17,7 @@ struct ReproduceDoorOptions {
   std::string out;
   int episodes = 100;
   std::string policy = "scripted:door";
+  std::string env = "door";
   double force_magnitude_n = 20.0;
   double force_frequency_hz = 1.0;
   std::string force_body = "hand";
@@ -43,6 +44,7 @@ void run(const ReproduceDoorOptions& o) {
   options.out_dir = o.out;
   options.episodes = o.episodes;
   options.policy = o.policy;
+  options.env = o.env;
   options.force.amplitude_n = o.force_magnitude_n;
   options.force.frequency_hz = o.force_frequency_hz;
   options.force.body = o.force_body;
@@ -71,6 +73,9 @@ void add_reproduce_door_command(CLI::App& reproduce) {
   cmd->add_option("--episodes", o->episodes, "Episodes for e* and per condition (the paper: 100)")
       ->capture_default_str();
   cmd->add_option("--policy", o->policy, "The agent: scripted:door, a trained run, a TorchScript file")
+      ->capture_default_str();
+  cmd->add_option("--env", o->env,
+                  "The Door task: door, or door_robosuite (robosuite v1.0's, for robosuite-benchmark's agents)")
       ->capture_default_str();
   cmd->add_option("--force-magnitude", o->force_magnitude_n, "Amplitude A of the field A·sin(2πft)·z on the hand [N]")
       ->capture_default_str();

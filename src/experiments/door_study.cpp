@@ -52,7 +52,7 @@ void validate(const DoorStudyOptions& options) {
 // The Door with the tank gating (inference) or only measuring (off), and the periodic field δ or not.
 stack::EnvConfig door_env_config(bool gate, double initial_energy_j, bool field, const DoorStudyOptions& options) {
   stack::EnvConfig config;
-  config.name = "door";
+  config.name = options.env;
   config.tank.initial_energy_j = initial_energy_j;
   config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
   config.passivity_tolerance_j = options.passivity_tolerance_j;
@@ -181,6 +181,10 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
   {
     // Fail fast on an unknown policy or force body, before minutes of rollouts.
     const std::unique_ptr<core::Env> probe = make_door_stack(true, 1.0, true, options);
+    const auto& metrics = probe->spec().metric_names;
+    if (std::find(metrics.begin(), metrics.end(), "hinge_angle_rad") == metrics.end()) {
+      throw UserError(fmt::format("--env {}: not a Door task (the study needs its hinge_angle_rad metric)", options.env));
+    }
     make_policy(options.policy, probe->spec(), options.seed);
     if (options.video) check_video(*options.video, *probe);
   }

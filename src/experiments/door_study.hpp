@@ -42,6 +42,7 @@ struct DoorStudyOptions {
   std::filesystem::path out_dir;
   int episodes = 100;                       // per condition, and for the e* estimate
   std::string policy = "scripted:door";     // any policy by name (experiments/policy_factory.hpp)
+  std::string env = "door";                 // a Door task: door, or door_robosuite (robosuite-benchmark's agents)
   wrappers::PeriodicForce force;
   double margin = 0.0;                      // e0 = e*·(1 + margin); the paper: 0
   std::uint64_t seed = 0;                   // evaluation seeds from here; e* from seed + kEstimateSeedOffset
