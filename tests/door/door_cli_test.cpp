@@ -63,9 +63,24 @@ TEST_F(ReproduceDoorCli, WritesTheFigureSummaryAndEpisodesOfAllFourConditions) {
   EXPECT_TRUE(fs::exists(dir / "summary.md"));
 }
 
+TEST_F(ReproduceDoorCli, RunsOnTheRobosuiteDoorWithItsEightActions) {
+  // --env door_robosuite: 20 Hz, 500 steps, the gripper's 8th action (closing here), the field on its hand.
+  const auto result = run_etank("reproduce door --env door_robosuite --policy constant:0,0,0,0,0,0,0,1 --episodes 1 "
+                                "--out " + out("robosuite"));
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const fs::path dir = root_ / "robosuite";
+  std::ifstream json_file(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  ASSERT_EQ(summary.at("conditions").size(), 4u);
+  EXPECT_GT(double(summary.at("task_energy_j")), 0.0);
+  EXPECT_EQ(summary.at("conditions").at(3).at("depletions"), 1);
+  EXPECT_EQ(io::read_csv(dir / "energy_curves.csv").rows.size(), 500u);
+}
+
 TEST_F(ReproduceDoorCli, BadArgumentsAreOneLineErrorsWithoutOutput) {
   for (const std::string args : {"--episodes 0", "--force-magnitude -3", "--force-magnitude nan", "--margin -1",
-                                 "--policy nonsense", "--policy constant:2", "--force-body elbow"}) {
+                                 "--policy nonsense", "--policy constant:2", "--force-body elbow",
+                                 "--env nonsense", "--env pendulum --policy zero"}) {
     const auto result = run_etank("reproduce door " + args + " --out " + out("bad"));
     EXPECT_EQ(result.exit_code, 2) << args << ": " << result.output;
     EXPECT_EQ(line_count(result.output), 1u) << args << ": " << result.output;
