@@ -52,5 +52,24 @@ TEST(StepAllocation, ADoorStepWithTankPortsAllocatesNothing) {
   EXPECT_GT(arm_spent_j, 0.0);
 }
 
+// door_robosuite's controller keeps its PID memory and gripper command in arrays sized at construction: its
+// steps and resets (which clear that memory) allocate nothing, with the gate switching at depletion.
+TEST(StepAllocation, ARobosuiteDoorStepAllocatesNothing) {
+  stack::EnvConfig config;
+  config.name = "door_robosuite";
+  config.tank_mode = tank::TankMode::inference;
+  config.tank.initial_energy_j = 2.0;
+  auto env = stack::make_env(config);
+  std::vector<double> action(env->spec().action_size, 0.8);
+  env->reset(0);
+  const long before = testing_support::allocations_so_far();
+  bool depleted = false;
+  for (int k = 0; k < 100; ++k) depleted = env->step(action).info.tank_depleted || depleted;
+  env->reset(1);
+  env->step(action);
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
+  EXPECT_TRUE(depleted);
+}
+
 }  // namespace
 }  // namespace etank
