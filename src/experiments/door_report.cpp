@@ -94,6 +94,7 @@ nlohmann::json summary(const DoorReportInput& input) {
   for (const DoorConditionSummary& c : input.result.conditions) conditions.push_back(condition_json(c));
   return {{"arguments",
            {{"episodes", o.episodes},
+            {"env", o.env},
             {"policy", o.policy},
             {"seed", o.seed},
             {"estimate_seed", o.seed + kEstimateSeedOffset},
@@ -123,9 +124,9 @@ std::string markdown_cell(const std::string& text) {
 std::string summary_markdown(const DoorReportInput& input) {
   const DoorStudyOptions& o = input.options;
   std::string md = "# DoorOpening: passivization in inference (Fig. 5)\n\n";
-  md += fmt::format("Policy `{}`; e* = **{:.3f} J** (max ê_N over {} nominal episodes without the tank, seeds "
-                    "from {}); tank e0 = {:.3f} J (margin {}).\n",
-                    o.policy, input.result.task_energy_j, o.episodes, o.seed + kEstimateSeedOffset,
+  md += fmt::format("Policy `{}` on `{}`; e* = **{:.3f} J** (max ê_N over {} nominal episodes without the tank, "
+                    "seeds from {}); tank e0 = {:.3f} J (margin {}).\n",
+                    o.policy, o.env, input.result.task_energy_j, o.episodes, o.seed + kEstimateSeedOffset,
                     input.result.initial_energy_j, o.margin);
   md += fmt::format("Force field δ: {:.1f} N · sin(2π · {} Hz · t) along ({}, {}, {}) on `{}`. {} episodes per "
                     "condition, seeds from {}. Wall time {:.1f} s.\n\n",
@@ -157,7 +158,7 @@ void write_door_report(const std::filesystem::path& dir, const DoorReportInput& 
   write_energy_curves(dir / "energy_curves.csv", input, bands);
   PlotSpec plot;
   plot.title = fmt::format("DoorOpening: mean energy spent ({} episodes, bands min-max)", input.options.episodes);
-  plot.x_label = "step k (20 ms)";
+  plot.x_label = fmt::format("step k ({:g} ms)", 1000.0 * input.result.control_dt_s);
   plot.y_label = "energy spent ê_k [J]";
   plot.series = bands;
   plot.integer_x = true;

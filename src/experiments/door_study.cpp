@@ -178,6 +178,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
   validate(options);
   const auto started = std::chrono::steady_clock::now();
   io::StagedOutputDir out(options.out_dir, options.overwrite);  // refuse a used DIR before any work
+  double control_dt_s = 0.0;
   {
     // Fail fast on an unknown policy or force body, before minutes of rollouts.
     const std::unique_ptr<core::Env> probe = make_door_stack(true, 1.0, true, options);
@@ -186,6 +187,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
       throw UserError(fmt::format("--env {}: not a Door task (the study needs its hinge_angle_rad metric)", options.env));
     }
     make_policy(options.policy, probe->spec(), options.seed);
+    control_dt_s = probe->spec().control_dt_s;
     if (options.video) check_video(*options.video, *probe);
   }
 
@@ -195,6 +197,7 @@ DoorStudyResult run_door_study(const DoorStudyOptions& options) {
   tank::TaskEnergyEstimator estimator;
   for (const EpisodeRecord& record : estimate.rollout.episodes) estimator.add_episode(record.energy_spent_j);
   DoorStudyResult result;
+  result.control_dt_s = control_dt_s;
   result.task_energy_j = estimator.task_energy_j();
   if (!(result.task_energy_j > 0.0)) {
     throw UserError(fmt::format("policy '{}' spent no energy in {} nominal episodes: e* = 0 leaves nothing to "

@@ -72,6 +72,7 @@ struct DoorConditionSummary {
 struct DoorStudyResult {
   double task_energy_j = 0.0;     // e*
   double initial_energy_j = 0.0;  // e0
+  double control_dt_s = 0.02;     // the agent step of the study's environment (door 20 ms, door_robosuite 50 ms)
   std::array<DoorConditionSummary, 4> conditions;
   double wall_s = 0.0;
 };
