@@ -7,6 +7,7 @@
 
 #include "envs/cheetah.hpp"
 #include "envs/door.hpp"
+#include "envs/door_robosuite.hpp"
 #include "envs/pendulum.hpp"
 #include "io/error.hpp"
 #include "sim/model.hpp"
@@ -30,6 +31,7 @@ const std::vector<RegisteredTask>& registered_tasks() {
       {"door", kDoorAsset,
        [](const std::filesystem::path& mjcf, const sim::PhysicsOptions& physics) { return make_door(mjcf, physics); }},
       {"cheetah", kCheetahAsset, make_cheetah},
+      {"door_robosuite", kDoorRobosuiteAsset, make_door_robosuite},
   };
   return tasks;
 }

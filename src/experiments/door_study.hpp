@@ -42,6 +42,7 @@ struct DoorStudyOptions {
   std::filesystem::path out_dir;
   int episodes = 100;                       // per condition, and for the e* estimate
   std::string policy = "scripted:door";     // any policy by name (experiments/policy_factory.hpp)
+  std::string env = "door";                 // a Door task: door, or door_robosuite (robosuite-benchmark's agents)
   wrappers::PeriodicForce force;
   double margin = 0.0;                      // e0 = e*·(1 + margin); the paper: 0
   std::uint64_t seed = 0;                   // evaluation seeds from here; e* from seed + kEstimateSeedOffset
@@ -71,6 +72,7 @@ struct DoorConditionSummary {
 struct DoorStudyResult {
   double task_energy_j = 0.0;     // e*
   double initial_energy_j = 0.0;  // e0
+  double control_dt_s = 0.02;     // the agent step of the study's environment (door 20 ms, door_robosuite 50 ms)
   std::array<DoorConditionSummary, 4> conditions;
   double wall_s = 0.0;
 };
