@@ -15,10 +15,22 @@
 #define ETANK_VERSION "unknown"
 #endif
 
+namespace {
+
+// Stop signals are requests from the first instant: this runs from the executable's preinit array, before the
+// shared libraries' static initialisers (libtorch's alone take most of a second), which would otherwise leave
+// a signal in that time its default action. It touches only constant-initialised state.
+void install_handlers_before_static_initialisers(int, char**, char**) {
+  etank::runtime::install_interrupt_handlers();
+}
+[[gnu::section(".preinit_array"), gnu::used]] void (*const install_handlers_first)(int, char**, char**) =
+    install_handlers_before_static_initialisers;
+
+}  // namespace
+
 int main(int argc, char** argv) {
   try {
     etank::runtime::initialize_process();
-    etank::runtime::install_interrupt_handlers();
   } catch (const std::exception& error) {
     std::fprintf(stderr, "etank: internal error: %s\n", error.what());
     return 3;

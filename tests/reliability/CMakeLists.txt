@@ -31,3 +31,13 @@ if(TARGET etank_experiments AND TARGET etank_sim)
     SOURCES numerical_guard_test.cpp
     LIBS etank_experiments etank_stack)
 endif()
+# The faults a lab cluster throws at a long study: a full disk, stop signals arriving together, two writers on
+# one directory, a damaged newest checkpoint, a replay buffer larger than the memory (the Slurm ones, a requeue
+# and a lost node, are in tests/slurm).
+if(TARGET etank_rl AND TARGET etank_experiments)
+  etank_add_test(reliability_faults_test
+    SOURCES stop_signal_test.cpp
+    LIBS etank_rl etank_experiments etank_stack etank_config)
+  add_dependencies(reliability_faults_test etank)
+  etank_use_torch_pch(reliability_faults_test)
+endif()
