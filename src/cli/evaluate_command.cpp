@@ -107,12 +107,13 @@ void run_evaluate(const EvaluateOptions& o) {
   if (const auto options = video_options(o)) video.emplace(*env, *options, experiments::VideoLabels{o.policy, o.env.tank_mode});
   io::StagedOutputDir out(o.out, o.overwrite);
 
-  std::optional<std::ofstream> steps_file;
+  // Written as the episodes run; a failed write (a full disk) is seen at the next episode's end, where stopping
+  // is safe, with its cause.
+  std::optional<io::AtomicOutputFile> steps_file;
   std::optional<experiments::StepsCsvSink> steps_sink;
   if (o.log_steps) {
     steps_file.emplace(out.staging() / "steps.csv");
-    if (!*steps_file) throw UserError(fmt::format("cannot write {}", (out.staging() / "steps.csv").string()));
-    steps_sink.emplace(*steps_file, env->spec());
+    steps_sink.emplace(steps_file->stream(), env->spec());
   }
   experiments::RolloutOptions rollout;
   rollout.episodes = o.episodes;
@@ -123,14 +124,15 @@ void run_evaluate(const EvaluateOptions& o) {
   if (video) sinks.push_back(&*video);
   experiments::StepSinks all_sinks(sinks);
   rollout.step_sink = sinks.empty() ? nullptr : &all_sinks;
-  rollout.on_episode_done = progress_reporter(tank::gates_torque(config.tank_mode));
+  const auto report_progress = progress_reporter(tank::gates_torque(config.tank_mode));
+  rollout.on_episode_done = [&](const experiments::EpisodeRecord& episode, int total) {
+    if (steps_file) steps_file->throw_if_failed();
+    report_progress(episode, total);
+  };
   rollout.stop_requested = runtime::interrupt_requested;  // Ctrl-C: the staged output directory is discarded
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
 
-  if (steps_file) {
-    steps_file->close();
-    if (!*steps_file) throw UserError(fmt::format("cannot write {}", (out.staging() / "steps.csv").string()));
-  }
+  if (steps_file) steps_file->commit();
   std::ostringstream episodes_csv;
   experiments::write_episodes_csv(episodes_csv, result);
   io::write_file_atomic(out.staging() / "episodes.csv", episodes_csv.str());

@@ -12,6 +12,7 @@
 #include "experiments/study_plan.hpp"
 #include "experiments/task_runner.hpp"
 #include "io/error.hpp"
+#include "runtime/interrupt.hpp"
 
 namespace etank::cli {
 namespace {
@@ -35,6 +36,9 @@ void run(const StudyTaskOptions& o) {
     throw UserError(fmt::format("--index {}: stage '{}' has tasks 0 to {}", o.index, stage.name, stage.tasks.size() - 1));
   const experiments::StudyTask& task = stage.tasks[static_cast<std::size_t>(o.index)];
   const int code = experiments::run_task_here(plan, task, experiments::current_executable(), blas_threads_from_scheduler());
+  if (code != 0 && runtime::interrupt_requested())  // a preemption, a requeue, the time limit's warning
+    throw runtime::Interrupted(fmt::format("{} (signal {}): it stopped cleanly and resumes when the task runs again",
+                                           task.name, runtime::interrupt_signal()));
   if (code != 0) {
     const auto log = experiments::task_log(plan.study_dir, task.name);
     throw UserError(fmt::format("{} exited with {}: {} (log: {})", task.name, code, experiments::log_tail(log, 2),

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,7 +19,9 @@
 #include "config/train_config.hpp"
 #include "io/error.hpp"
 #include "experiments/study_files.hpp"
+#include "io/directory_lock.hpp"
 #include "io/output_dir.hpp"
+#include "rl/memory_budget.hpp"
 #include "rl/run_files.hpp"
 #include "rl/trainer.hpp"
 #include "runtime/blas.hpp"
@@ -140,7 +143,7 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
 
 // --out names a directory with files: without --overwrite that is a mistake; with it, only a training run is
 // replaced, so that a mistyped path cannot delete a folder that is not etank's.
-void replace_or_refuse(const fs::path& run_dir, bool overwrite) {
+void refuse_unless_replaceable(const fs::path& run_dir, bool overwrite) {
   if (!overwrite)
     throw UserError(
         fmt::format("--out {} already holds files; choose another directory, --resume it, or "
@@ -149,10 +152,42 @@ void replace_or_refuse(const fs::path& run_dir, bool overwrite) {
   if (!fs::exists(run_dir / rl::kRunConfigFile))
     throw UserError(fmt::format("--overwrite {}: not a training run directory (no {}), so it is left as it is",
                                 run_dir.string(), rl::kRunConfigFile));
+}
+
+// Everything of the old run but the lock this process holds on its directory.
+void remove_old_run(const fs::path& run_dir) {
   std::error_code error;
-  fs::remove_all(run_dir, error);
+  for (const auto& entry : fs::directory_iterator(run_dir, error)) {
+    if (entry.path().filename() == io::kLockFile) continue;
+    fs::remove_all(entry.path(), error);
+    if (error) break;
+  }
   if (error)
     throw UserError(fmt::format("--overwrite {}: cannot remove the old run: {}", run_dir.string(), error.message()));
+}
+
+// One writer per run directory (io/directory_lock.hpp): a second train or resume on it is refused with the
+// first one's PID; a lock left by a process that died is taken over, and said so.
+std::unique_ptr<io::DirectoryLock> lock_run_directory(const fs::path& run_dir, bool resume) {
+  auto lock = std::make_unique<io::DirectoryLock>(
+      run_dir, fmt::format("etank train {} {}", resume ? "--resume" : "--out", run_dir.string()));
+  if (lock->stale_owner()) fmt::print(stderr, "etank: {}\n", lock->takeover_note());
+  return lock;
+}
+
+// The run directory made (a new run) or found (a resumed one), and locked for this process.
+std::unique_ptr<io::DirectoryLock> claim_run_directory(const fs::path& run_dir, bool resume, bool overwrite) {
+  if (resume) return lock_run_directory(run_dir, true);
+  const bool replacing = io::directory_has_entries(run_dir);
+  if (replacing) refuse_unless_replaceable(run_dir, overwrite);
+  std::error_code error;
+  fs::create_directories(run_dir, error);
+  if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", run_dir.string(), error.message()));
+  auto lock = lock_run_directory(run_dir, false);
+  if (replacing) remove_old_run(run_dir);
+  fs::create_directories(run_dir / "checkpoints", error);
+  if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", run_dir.string(), error.message()));
+  return lock;
 }
 
 void run_train(const TrainCommandOptions& o, CLI::App* command) {
@@ -162,16 +197,12 @@ void run_train(const TrainCommandOptions& o, CLI::App* command) {
     throw UserError(fmt::format("--threads {} must be in [0, 256] (0: as OPENBLAS_NUM_THREADS)", *o.threads));
   const bool resume = !o.resume.empty();
   const config::TrainConfig config = resume ? resumed_config(o, command) : new_run_config(o, command);
-  // Refuse a bad environment before anything is written.
-  stack::make_env(stack::env_config_of(config, config.schedule.training_episode_steps));
+  // Refuse a bad environment, and a replay buffer that cannot fit in memory, before anything is written.
+  const auto env = stack::make_env(stack::env_config_of(config, config.schedule.training_episode_steps));
+  rl::check_training_memory(config, env->spec().observation_size, env->spec().action_size);
 
   const fs::path run_dir = resume ? fs::path(o.resume) : fs::path(o.out);
-  if (!resume) {
-    if (io::directory_has_entries(run_dir)) replace_or_refuse(run_dir, o.overwrite);
-    std::error_code error;
-    fs::create_directories(run_dir / "checkpoints", error);
-    if (error) throw UserError(fmt::format("--out {}: cannot create the run directory: {}", o.out, error.message()));
-  }
+  const auto lock = claim_run_directory(run_dir, resume, o.overwrite);
   if (config.run.threads > 0) runtime::set_blas_threads(config.run.threads);
   rl::TrainOptions options;
   options.run_dir = run_dir;

@@ -1,6 +1,7 @@
 #include "experiments/jobs.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <system_error>
+#include <thread>
 
 #include "io/error.hpp"
 
@@ -63,7 +65,9 @@ int exit_code_of(int status) {
 
 }  // namespace
 
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobListener& on_finish) {
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobListener& on_finish,
+                                const JobWatch& watch) {
+  using namespace std::chrono_literals;
   if (parallel < 1) parallel = 1;
   std::vector<JobResult> results(jobs.size());
   struct Running {
@@ -72,24 +76,42 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, cons
   };
   std::map<pid_t, Running> running;
   std::size_t next = 0;
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+  int forwarded_signal = 0;
+  auto last_heartbeat = Clock::now();
+  const auto stop_signal = [&] { return watch.stop_signal ? watch.stop_signal() : 0; };
+  while ((next < jobs.size() && stop_signal() == 0) || !running.empty()) {
+    while (next < jobs.size() && static_cast<int>(running.size()) < parallel && stop_signal() == 0) {
       const pid_t pid = spawn(jobs[next]);
       running[pid] = {next, Clock::now()};
+      results[next].name = jobs[next].name;
+      results[next].started = true;
       ++next;
     }
+    if (const int signal = stop_signal(); signal != 0 && forwarded_signal == 0) {
+      for (const auto& [pid, job] : running) ::kill(pid, signal);
+      forwarded_signal = signal;
+    }
+    if (watch.heartbeat && Clock::now() - last_heartbeat >= watch.heartbeat_interval) {
+      watch.heartbeat();
+      last_heartbeat = Clock::now();
+    }
     int status = 0;
-    const pid_t done = ::waitpid(-1, &status, 0);
+    // Polled rather than blocking, so that a stop request and the heartbeat are seen while children run.
+    const pid_t done = ::waitpid(-1, &status, WNOHANG);
     if (done < 0) break;  // no children left (should not happen while running is non-empty)
+    if (done == 0) {
+      std::this_thread::sleep_for(20ms);
+      continue;
+    }
     auto it = running.find(done);
     if (it == running.end()) continue;  // a child we did not start
     JobResult& result = results[it->second.index];
-    result.name = jobs[it->second.index].name;
     result.exit_code = exit_code_of(status);
     result.wall_s = std::chrono::duration<double>(Clock::now() - it->second.start).count();
     running.erase(it);
     if (on_finish) on_finish(result);
   }
+  for (std::size_t i = next; i < jobs.size(); ++i) results[i].name = jobs[i].name;
   return results;
 }
 

@@ -9,7 +9,9 @@
 #include "experiments/jobs.hpp"
 #include "experiments/study_files.hpp"
 #include "experiments/task_runner.hpp"
+#include "io/directory_lock.hpp"
 #include "io/error.hpp"
+#include "runtime/interrupt.hpp"
 
 namespace etank::experiments {
 
@@ -22,6 +24,7 @@ LocalLauncher::LocalLauncher(fs::path etank, int jobs) : etank_(std::move(etank)
 }
 
 LaunchOutcome LocalLauncher::launch(const StudyPlan& plan) {
+  const auto lock = lock_study(plan);
   write_plan(plan);
   for (const auto& stage : plan.stages) run_stage(plan, stage);
   return LaunchOutcome::completed;
@@ -42,12 +45,25 @@ void LocalLauncher::run_stage(const StudyPlan& plan, const StudyStage& stage) co
   }
   fmt::print("[{}] {} job(s), {} in parallel\n", stage.name, pending.size(), jobs_);
   std::fflush(stdout);
-  for (const auto* task : tasks) mark_running(task->output);
-  const auto results = run_jobs(pending, jobs_, [](const JobResult& r) {
-    fmt::print("  {} {} ({:.0f} s)\n", r.exit_code == 0 ? "done  " : "FAILED", r.name, r.wall_s);
-    std::fflush(stdout);
-  });
-  for (std::size_t i = 0; i < results.size(); ++i) mark_finished(tasks[i]->output, results[i].exit_code);
+  std::vector<fs::path> outputs;
+  for (const auto* task : tasks) {
+    mark_running(task->output);
+    outputs.push_back(task->output);
+  }
+  const auto results = run_jobs(
+      pending, jobs_,
+      [](const JobResult& r) {
+        const bool stopped = r.exit_code != 0 && runtime::interrupt_requested();
+        fmt::print("  {} {} ({:.0f} s)\n", r.exit_code == 0 ? "done  " : stopped ? "stopped" : "FAILED", r.name,
+                   r.wall_s);
+        std::fflush(stdout);
+      },
+      task_watch(outputs));
+  for (std::size_t i = 0; i < results.size(); ++i) record_outcome(tasks[i]->output, results[i]);
+  if (runtime::interrupt_requested())
+    throw runtime::Interrupted(fmt::format("in stage '{}': its tasks stopped cleanly and finished tasks are kept; "
+                                           "resume with: {}",
+                                           stage.name, study_command_line(plan)));
   for (std::size_t i = 0; i < results.size(); ++i) {
     if (results[i].exit_code != 0) {
       throw UserError(fmt::format("study stage '{}' failed: {} exited with {}: {} (log: {})", stage.name,

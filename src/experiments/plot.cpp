@@ -7,10 +7,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 
 namespace etank::experiments {
@@ -58,11 +60,31 @@ std::string quoted(const std::string& text) {
 constexpr std::array<const char*, 6> kColours = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 void write_series_data(const BandSeries& series, const fs::path& path) {
-  std::ofstream out(path);
+  std::string text;
   for (std::size_t i = 0; i < series.x.size(); ++i) {
-    out << fmt::format("{} {} {} {}\n", series.x[i], series.mean[i], series.low[i], series.high[i]);
+    text += fmt::format("{} {} {} {}\n", series.x[i], series.mean[i], series.low[i], series.high[i]);
   }
-  if (!out) throw UserError("cannot write plot data " + path.string());
+  io::write_file_atomic(path, text);
+}
+
+// gnuplot exits 0 even when its PNG could not be written whole (a full disk): a PNG is complete when it
+// ends with its IEND chunk.
+bool png_is_complete(const fs::path& path) {
+  static constexpr unsigned char kEnd[] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  std::ifstream in(path, std::ios::binary);
+  if (!in.seekg(-static_cast<std::streamoff>(sizeof kEnd), std::ios::end)) return false;
+  char tail[sizeof kEnd];
+  if (!in.read(tail, sizeof tail)) return false;
+  return std::memcmp(tail, kEnd, sizeof kEnd) == 0;
+}
+
+// Why a PNG is incomplete, when the file system says so.
+std::string space_left(const fs::path& directory) {
+  std::error_code error;
+  const fs::space_info space = fs::space(directory, error);
+  if (error) return "";
+  return fmt::format(" ({} bytes free on its file system{})", space.available,
+                     space.available < 65536 ? ": No space left on device" : "");
 }
 
 // One panel: its labels, axes and curves. Everything a panel sets is set again by the next one, so panels of
@@ -145,14 +167,18 @@ void render_stacked_plots(const std::vector<PlotSpec>& panels, const fs::path& p
   }
   const fs::path temp_png = work / "figure.png";
   const fs::path script = work / "figure.gp";
-  std::ofstream(script) << script_for(panels, data, temp_png);
+  io::write_file_atomic(script, script_for(panels, data, temp_png));
   const fs::path log = work / "gnuplot.log";
   const std::string command = fmt::format("gnuplot {} > {} 2>&1", quoted(script.string()), quoted(log.string()));
   const int status = std::system(command.c_str());
   const bool rendered = status == 0 && fs::file_size(temp_png, error) > 0 && !error;
-  if (rendered) fs::rename(temp_png, png_path, error);
+  const bool whole = rendered && png_is_complete(temp_png);
+  if (whole) fs::rename(temp_png, png_path, error);
   std::string complaint = read_all(log);
+  const std::string space = space_left(work);
   fs::remove_all(work);
+  if (rendered && !whole)
+    throw UserError("cannot write " + png_path.string() + ": gnuplot wrote an incomplete PNG" + space);
   if (!rendered || error) {
     if (complaint.empty()) complaint = "is gnuplot installed? (scripts/setup installs gnuplot-nox)";
     for (char& c : complaint) c = (c == '\n') ? ' ' : c;  // one-line error

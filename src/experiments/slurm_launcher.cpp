@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "experiments/command_output.hpp"
 #include "experiments/jobs.hpp"
 #include "experiments/study_files.hpp"
+#include "experiments/task_runner.hpp"
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
 
@@ -73,7 +75,11 @@ SlurmQueue read_slurm_queue() {
     } catch (const std::exception&) {
       index = -1;  // not an array element
     }
-    queue[line.substr(0, a)][index] = line.substr(b + 1);
+    const std::string state = line.substr(b + 1);
+    // A job whose processes are gone but whose end its node has not confirmed (a cancelled job on a node that
+    // is down stays so until the node returns): nothing runs any more, nothing to wait for or to reuse.
+    if (state == "COMPLETING") continue;
+    queue[line.substr(0, a)][index] = state;
   }
   return queue;
 }
@@ -118,7 +124,16 @@ std::string SlurmLauncher::submit(const StudyPlan& plan, const StudyStage& stage
                                 "--array=" + joined(index_text, ","),
                                 "--chdir=" + plan.study_dir.string(),
                                 "--output=" + (plan.study_dir / "logs" / "slurm" / (name + "-%a.out")).string(),
-                                fmt::format("--cpus-per-task={}", options_.cpus_per_task)};
+                                fmt::format("--cpus-per-task={}", options_.cpus_per_task),
+                                // A preempted or requeued task runs again and resumes (task_runner.hpp): its
+                                // training run continues from its last checkpoint.
+                                "--requeue",
+                                // 60 s before the time limit the task (exec'ed as the batch shell) is asked
+                                // to stop, and passes it on to its etank command: the run stops cleanly at its
+                                // last checkpoint rather than being killed, and a resubmission resumes it.
+                                "--signal=B:TERM@60",
+                                // A requeued task appends to its Slurm log instead of truncating it.
+                                "--open-mode=append"};
   if (!options_.partition.empty()) argv.push_back("--partition=" + options_.partition);
   if (!options_.time_limit.empty()) argv.push_back("--time=" + options_.time_limit);
   if (!options_.memory.empty()) argv.push_back("--mem=" + options_.memory);
@@ -138,11 +153,36 @@ std::string SlurmLauncher::submit(const StudyPlan& plan, const StudyStage& stage
   return id;
 }
 
+namespace {
+
+// Pending tasks of a stage that Slurm reports as running but whose process is gone or has stopped its
+// heartbeat (study_files.hpp): the node went away and Slurm has not noticed yet.
+std::vector<std::string> lost_tasks(const StudyStage& stage, const std::vector<int>& pending,
+                                    const std::map<int, std::string>& job) {
+  std::vector<std::string> lost;
+  for (int i : pending) {
+    const auto state = job.find(i);
+    if (state == job.end() || state->second != "RUNNING") continue;
+    const auto mark = read_running_mark(stage.tasks[static_cast<std::size_t>(i)].output);
+    if (mark && running_mark_is_stale(*mark)) lost.push_back(stage.tasks[static_cast<std::size_t>(i)].name);
+  }
+  return lost;
+}
+
+void cancel_job(const std::string& id) {
+  const CommandOutput r = run_and_capture({"scancel", id});
+  if (r.exit_code != 0) throw UserError(fmt::format("scancel {} failed: {}", id, first_line(r.err.empty() ? r.out : r.err)));
+}
+
+}  // namespace
+
 LaunchOutcome SlurmLauncher::launch(const StudyPlan& plan) {
+  const auto lock = lock_study(plan);
   write_plan(plan);
   auto record = read_slurm_record(plan.study_dir);
   const SlurmQueue queue = read_slurm_queue();
   std::map<std::string, std::string> active;  // stage slug → its job in this launch (queued or running)
+  std::set<std::string> replaced;             // stages whose queued job this launch cancelled and replaced
   for (const auto& stage : plan.stages) {
     const std::string name = slug(stage.name);
     std::vector<int> pending;
@@ -154,9 +194,20 @@ LaunchOutcome SlurmLauncher::launch(const StudyPlan& plan) {
       continue;
     }
     if (record.count(name) && queue.count(record[name])) {
-      fmt::print("[{}] already queued or running as job {}\n", stage.name, record[name]);
-      active[name] = record[name];
-      continue;
+      const auto lost = lost_tasks(stage, pending, queue.at(record[name]));
+      const bool waits_for_replaced =
+          std::any_of(stage.after.begin(), stage.after.end(), [&](const auto& before) { return replaced.count(slug(before)) > 0; });
+      if (lost.empty() && !waits_for_replaced) {
+        fmt::print("[{}] already queued or running as job {}\n", stage.name, record[name]);
+        active[name] = record[name];
+        continue;
+      }
+      // Its healthy running tasks stop cleanly at the cancel's SIGTERM and resume in the new job.
+      cancel_job(record[name]);
+      replaced.insert(name);
+      fmt::print("[{}] cancelled job {}: {}\n", stage.name, record[name],
+                 lost.empty() ? std::string("it waited for a stage submitted again")
+                              : fmt::format("lost {} (no heartbeat: its node is gone?)", joined(lost, ", ")));
     }
     std::vector<std::string> dependencies;
     for (const auto& before : stage.after) {

@@ -1,7 +1,12 @@
 #include "experiments/study_files.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -31,6 +36,7 @@ fs::path marker(const fs::path& output, const char* kind) {
 fs::path done_marker(const fs::path& output) { return marker(output, "done"); }
 fs::path failed_marker(const fs::path& output) { return marker(output, "failed"); }
 fs::path running_marker(const fs::path& output) { return marker(output, "running"); }
+fs::path interrupted_marker(const fs::path& output) { return marker(output, "interrupted"); }
 
 std::string this_host() {
   char name[256] = {};
@@ -38,18 +44,40 @@ std::string this_host() {
   return name;
 }
 
+double task_heartbeat_s() {
+  const char* text = std::getenv("ETANK_TASK_HEARTBEAT_S");
+  const double seconds = text ? std::atof(text) : 0.0;
+  return seconds > 0.0 ? seconds : 30.0;
+}
+
 void mark_running(const fs::path& output) {
   std::error_code ignored;
   fs::create_directories(output.parent_path(), ignored);
   fs::remove(failed_marker(output), ignored);
-  io::write_file_atomic(running_marker(output), fmt::format("{} {}\n", this_host(), static_cast<long>(::getpid())));
+  fs::remove(interrupted_marker(output), ignored);
+  io::write_file_atomic(running_marker(output),
+                        fmt::format("{} {} {}\n", this_host(), static_cast<long>(::getpid()), task_heartbeat_s()));
+}
+
+void touch_running_mark(const fs::path& output) {
+  std::error_code ignored;  // a missed heartbeat is not worth stopping the task for
+  fs::last_write_time(running_marker(output), fs::file_time_type::clock::now(), ignored);
 }
 
 std::optional<RunningMark> read_running_mark(const fs::path& output) {
   std::ifstream in(running_marker(output));
   RunningMark mark;
   if (!(in >> mark.host >> mark.pid)) return std::nullopt;
+  if (!(in >> mark.heartbeat_s)) mark.heartbeat_s = 0.0;
+  std::error_code error;
+  const auto touched = fs::last_write_time(running_marker(output), error);
+  if (!error) mark.age_s = std::chrono::duration<double>(fs::file_time_type::clock::now() - touched).count();
   return mark;
+}
+
+bool running_mark_is_stale(const RunningMark& mark) {
+  if (mark.host == this_host() && ::kill(static_cast<pid_t>(mark.pid), 0) != 0 && errno != EPERM) return true;
+  return mark.heartbeat_s > 0.0 && mark.age_s > 3.0 * mark.heartbeat_s;
 }
 
 void mark_finished(const fs::path& output, int exit_code) {
@@ -60,15 +88,27 @@ void mark_finished(const fs::path& output, int exit_code) {
   } else {
     io::write_file_atomic(failed_marker(output), fmt::format("{}\n", exit_code));
   }
+  fs::remove(interrupted_marker(output), ignored);
   fs::remove(running_marker(output), ignored);
 }
 
-std::optional<int> read_failed_exit_code(const fs::path& output) {
-  std::ifstream in(failed_marker(output));
-  int code = 0;
-  if (!(in >> code)) return std::nullopt;
-  return code;
+void mark_interrupted(const fs::path& output, int signal) {
+  std::error_code ignored;
+  io::write_file_atomic(interrupted_marker(output), fmt::format("{}\n", signal));
+  fs::remove(running_marker(output), ignored);
 }
+
+namespace {
+std::optional<int> read_number(const fs::path& path) {
+  std::ifstream in(path);
+  int value = 0;
+  if (!(in >> value)) return std::nullopt;
+  return value;
+}
+}  // namespace
+
+std::optional<int> read_failed_exit_code(const fs::path& output) { return read_number(failed_marker(output)); }
+std::optional<int> read_interrupting_signal(const fs::path& output) { return read_number(interrupted_marker(output)); }
 
 double read_recommended_initial_energy(const fs::path& task_energy_dir) {
   const fs::path path = task_energy_dir / kTaskEnergyFile;

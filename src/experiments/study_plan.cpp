@@ -1,5 +1,7 @@
 #include "experiments/study_plan.hpp"
 
+#include "experiments/command_output.hpp"
+
 #include <cassert>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -44,6 +46,13 @@ void check_plan(const StudyPlan& plan) {
     [[maybe_unused]] const bool unique = seen.insert(slug(stage.name)).second;
     assert(unique);
   }
+}
+
+std::string study_command_line(const StudyPlan& plan) {
+  std::string command = "etank";
+  for (const auto& arg : plan.command)
+    command += " " + (arg.find_first_of(" '\"$") == std::string::npos ? arg : shell_quote(arg));
+  return command;
 }
 
 void write_plan(const StudyPlan& plan) {

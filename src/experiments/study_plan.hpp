@@ -28,6 +28,10 @@ struct StudyPlan {
   std::vector<StudyStage> stages;        // every stage after the stages it waits for
 };
 
+// The command line that made the plan (`etank reproduce pendulum …`), shell-quoted where needed: running it
+// again resumes the study.
+std::string study_command_line(const StudyPlan& plan);
+
 // "train phi_inf" → "train_phi_inf": the stage's name in file and job names.
 std::string slug(const std::string& name);
 

@@ -1,9 +1,6 @@
 #include "experiments/study_status.hpp"
 
 #include <fmt/format.h>
-#include <signal.h>
-
-#include <cerrno>
 #include <map>
 
 #include "experiments/command_output.hpp"
@@ -23,6 +20,7 @@ std::string state_name(TaskState state) {
     case TaskState::queued: return "queued";
     case TaskState::failed: return "failed";
     case TaskState::interrupted: return "interrupted";
+    case TaskState::lost: return "lost";
     case TaskState::not_started: return "not started";
   }
   return "?";
@@ -30,9 +28,9 @@ std::string state_name(TaskState state) {
 
 namespace {
 
-bool process_alive(const RunningMark& mark) {
-  if (mark.host != this_host()) return true;  // another node's process: trust the marker
-  return ::kill(static_cast<pid_t>(mark.pid), 0) == 0 || errno == EPERM;
+std::string lost_detail(const RunningMark& mark) {
+  return fmt::format("pid {} on {} is gone (last heartbeat {:.0f} s ago) without a result", mark.pid, mark.host,
+                     mark.age_s);
 }
 
 TaskStatus status_of(const StudyStage& stage, std::size_t index, const StudyPlan& plan, const std::string& job_id,
@@ -44,19 +42,29 @@ TaskStatus status_of(const StudyStage& stage, std::size_t index, const StudyPlan
     return s;
   }
   const auto job = job_id.empty() ? queue.end() : queue.find(job_id);
+  const auto mark = read_running_mark(task.output);
+  const bool mark_stale = mark && running_mark_is_stale(*mark);
   if (job != queue.end() && job->second.count(static_cast<int>(index))) {
     const std::string& slurm_state = job->second.at(static_cast<int>(index));
-    s.state = slurm_state == "RUNNING" || slurm_state == "COMPLETING" ? TaskState::running : TaskState::queued;
+    const bool running = slurm_state == "RUNNING";
+    s.state = running ? TaskState::running : TaskState::queued;
     s.detail = fmt::format("Slurm job {}_{} {}", job_id, index, slurm_state);
+    if (running && mark_stale) {  // Slurm has not noticed yet that the node is gone
+      s.state = TaskState::lost;
+      s.detail += ", but " + lost_detail(*mark);
+    }
   } else if (job != queue.end()) {
     s.state = TaskState::queued;  // the array's pending elements may be listed as one line
     s.detail = fmt::format("Slurm job {}", job_id);
   } else if (const auto code = read_failed_exit_code(task.output)) {
     s.state = TaskState::failed;
     s.detail = fmt::format("exit {}", *code);
-  } else if (const auto mark = read_running_mark(task.output)) {
-    s.state = process_alive(*mark) ? TaskState::running : TaskState::interrupted;
-    s.detail = fmt::format("pid {} on {}", mark->pid, mark->host);
+  } else if (const auto signal = read_interrupting_signal(task.output)) {
+    s.state = TaskState::interrupted;
+    s.detail = fmt::format("stopped by signal {}; its run keeps its last checkpoint", *signal);
+  } else if (mark) {
+    s.state = mark_stale ? TaskState::lost : TaskState::running;
+    s.detail = mark_stale ? lost_detail(*mark) : fmt::format("pid {} on {}", mark->pid, mark->host);
   }
   if (s.state == TaskState::running) {
     const std::string last = log_tail(s.log, 1);
@@ -87,7 +95,7 @@ std::string render_study_status(const fs::path& study_dir) {
   for (const auto& t : tasks) ++counts[t.state];
   std::string screen = fmt::format("study {}: {} of {} tasks done", plan.study_dir.string(), counts[TaskState::done],
                                    tasks.size());
-  for (TaskState s : {TaskState::running, TaskState::queued, TaskState::failed, TaskState::interrupted}) {
+  for (TaskState s : {TaskState::running, TaskState::queued, TaskState::failed, TaskState::interrupted, TaskState::lost}) {
     if (counts[s] > 0) screen += fmt::format(", {} {}", counts[s], state_name(s));
   }
   screen += "\n";
@@ -103,9 +111,7 @@ std::string render_study_status(const fs::path& study_dir) {
     screen += "  " + (tail.empty() ? std::string("(empty log)") : tail) + "\n";
   }
   if (counts[TaskState::done] != static_cast<int>(tasks.size())) {
-    std::string command = "etank";
-    for (const auto& arg : plan.command) command += " " + (arg.find_first_of(" '\"$") == std::string::npos ? arg : shell_quote(arg));
-    screen += "resume with: " + command + "\n";
+    screen += "resume with: " + study_command_line(plan) + "\n";
   }
   return screen;
 }

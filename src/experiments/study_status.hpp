@@ -8,7 +8,9 @@
 
 namespace etank::experiments {
 
-enum class TaskState { done, running, queued, failed, interrupted, not_started };
+// lost: a process was working on it and is gone without leaving an outcome (killed, or its node went away),
+// whatever the scheduler still says; resubmitting resumes it.
+enum class TaskState { done, running, queued, failed, interrupted, lost, not_started };
 
 struct TaskStatus {
   std::string stage, task;

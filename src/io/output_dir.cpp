@@ -69,6 +69,22 @@ void swap_directory_into_place(const fs::path& staging, const fs::path& destinat
   sync_directory(destination.parent_path());
 }
 
+void rotate_directory_into_place(const fs::path& staging, const fs::path& destination, const fs::path& previous,
+                                 std::string_view what) {
+  std::error_code error;
+  if (!fs::exists(destination, error)) {
+    swap_directory_into_place(staging, destination, what);
+    return;
+  }
+  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, destination.c_str(), RENAME_EXCHANGE) != 0)
+    throw UserError(fmt::format("{} {}: cannot swap the new one in: {}", what, destination.string(),
+                                std::strerror(errno)));
+  sync_directory(destination.parent_path());
+  // staging now holds the old contents: they become previous. A failure from here on keeps the new
+  // destination; only the generation before it may be the older one.
+  swap_directory_into_place(staging, previous, what);
+}
+
 void StagedOutputDir::commit() {
   if (directory_has_entries(destination_) && !overwrite_) {
     throw UserError("output directory " + destination_.string() + " was filled by someone else meanwhile");

@@ -34,6 +34,13 @@ class StagedOutputDir {
 void swap_directory_into_place(const std::filesystem::path& staging, const std::filesystem::path& destination,
                                std::string_view what);
 
+// As swap_directory_into_place, and the old destination becomes `previous` (the older `previous` is removed):
+// one generation is kept beside the new one, with the same guarantee at every instant (destination holds the
+// old or the new contents, previous the older or the old ones). Without an old destination, previous is left
+// as it is.
+void rotate_directory_into_place(const std::filesystem::path& staging, const std::filesystem::path& destination,
+                                 const std::filesystem::path& previous, std::string_view what);
+
 // True when path exists, is a directory and holds at least one entry.
 bool directory_has_entries(const std::filesystem::path& path);
 

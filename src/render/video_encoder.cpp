@@ -228,6 +228,15 @@ std::string VideoEncoder::ffmpeg_error_text() {
   char buffer[4096];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, ffmpeg_log_)) > 0;) text.append(buffer, n);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  // ffmpeg names a file system's refusal ("Could not write header …: No space left on device") on a line of
+  // its own before its summary ("Error initializing output stream"): that line is the cause.
+  for (const int cause : {ENOSPC, EDQUOT, EFBIG, EIO, EROFS}) {
+    const std::size_t at = text.find(std::strerror(cause));
+    if (at == std::string::npos) continue;
+    const std::size_t start = text.rfind('\n', at);
+    const std::size_t end = text.find('\n', at);
+    return text.substr(start == std::string::npos ? 0 : start + 1, end == std::string::npos ? std::string::npos : end - (start == std::string::npos ? 0 : start + 1));
+  }
   const std::size_t last_line = text.rfind('\n');
   if (last_line != std::string::npos) text.erase(0, last_line + 1);
   return text.empty() ? "no message" : text;

@@ -26,7 +26,8 @@ add_library(etank_rl
   policy_evaluation.cpp
   run_files.cpp
   divergence_guard.cpp
-  learner_speed.cpp)
+  learner_speed.cpp
+  memory_budget.cpp)
 target_link_libraries(etank_rl PUBLIC ${TORCH_LIBRARIES} etank_core etank_rl_data etank_tank etank_io etank_config etank_runtime fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} PRIVATE etank_warnings)
 
 # <torch/torch.h> is most of the compile time of every file that includes it (15–25 s of parsing each,

@@ -33,9 +33,17 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return hash;
 }
 
+// Reads a string in place.
+class BytesReader final : public std::streambuf {
+ public:
+  explicit BytesReader(std::string& bytes) { setg(bytes.data(), bytes.data(), bytes.data() + bytes.size()); }
+};
+
 std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(fmt::format("checkpoint {}: cannot read {}", path.parent_path().string(), path.filename().string()));
+  if (!in)
+    throw CheckpointDamaged(
+        fmt::format("checkpoint {}: cannot read {}", path.parent_path().string(), path.filename().string()));
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return bytes.str();
@@ -225,14 +233,11 @@ std::map<std::string, torch::Tensor> learner_state_from(const std::string& bytes
 
 }  // namespace
 
-void save_checkpoint(const fs::path& directory, const SacAgent& agent, const json& trainer_state,
-                     const ReplayBuffer* buffer) {
-  const fs::path staging = directory.parent_path() / ("." + directory.filename().string() + ".staging");
-  std::error_code error;
-  fs::remove_all(staging, error);
-  fs::create_directories(staging, error);
-  if (error) throw UserError(fmt::format("checkpoint {}: cannot create {}: {}", directory.string(), staging.string(), error.message()));
+namespace {
 
+// Writes the checkpoint's files into `staging` and its manifest last.
+void write_checkpoint_files(const fs::path& staging, const SacAgent& agent, const json& trainer_state,
+                            const ReplayBuffer* buffer) {
   std::map<std::string, std::string> files;
   files["learner.pt"] = learner_bytes(agent.learner());
   json agent_json = {{"observations", stats_json(agent.observations().stats())},
@@ -244,7 +249,7 @@ void save_checkpoint(const fs::path& directory, const SacAgent& agent, const jso
   if (buffer) {
     std::ostringstream bytes;
     buffer->write(bytes);
-    files["buffer.bin"] = bytes.str();
+    files["buffer.bin"] = std::move(bytes).str();
   }
   json manifest = {{"format", kCheckpointFormat}, {"files", json::object()}};
   for (const auto& [name, bytes] : files) {
@@ -252,49 +257,73 @@ void save_checkpoint(const fs::path& directory, const SacAgent& agent, const jso
     manifest["files"][name] = {{"bytes", bytes.size()}, {"fnv1a64", fmt::format("{:016x}", fnv1a64(bytes))}};
   }
   io::write_file_atomic(staging / "manifest.json", manifest.dump(1));
+}
+
+}  // namespace
+
+fs::path previous_checkpoint(const fs::path& directory) { return directory.parent_path() / "previous"; }
+
+void save_checkpoint(const fs::path& directory, const SacAgent& agent, const json& trainer_state,
+                     const ReplayBuffer* buffer, KeepPrevious keep_previous) {
+  const fs::path staging = directory.parent_path() / ("." + directory.filename().string() + ".staging");
+  std::error_code error;
+  fs::remove_all(staging, error);
+  fs::create_directories(staging, error);
+  if (error) throw UserError(fmt::format("checkpoint {}: cannot create {}: {}", directory.string(), staging.string(), error.message()));
+  try {
+    write_checkpoint_files(staging, agent, trainer_state, buffer);
+  } catch (const io::WriteError& failure) {
+    fs::remove_all(staging, error);  // gives back the space a full disk needs for anything else
+    throw io::WriteError(failure.path(), failure.cause(),
+                         fmt::format("checkpoint {}: cannot write {}: {}", directory.string(),
+                                     failure.path().filename().string(), failure.cause()));
+  }
   // Its atomic writes synced the staging directory; the swap never leaves --resume without a checkpoint.
-  io::swap_directory_into_place(staging, directory, "checkpoint");
+  if (keep_previous == KeepPrevious::yes)
+    io::rotate_directory_into_place(staging, directory, previous_checkpoint(directory), "checkpoint");
+  else
+    io::swap_directory_into_place(staging, directory, "checkpoint");
 }
 
 bool checkpoint_has_buffer(const fs::path& directory) { return fs::exists(directory / "buffer.bin"); }
 
 json load_checkpoint(const fs::path& directory, SacAgent& agent, ReplayBuffer* buffer) {
   const std::string where = directory.string();
-  if (!fs::is_directory(directory)) throw UserError(fmt::format("checkpoint {}: no such directory", where));
+  if (!fs::is_directory(directory)) throw CheckpointDamaged(fmt::format("checkpoint {}: no such directory", where));
   if (!fs::exists(directory / "manifest.json"))
-    throw UserError(fmt::format("checkpoint {}: manifest.json is missing (incomplete or not a checkpoint)", where));
+    throw CheckpointDamaged(fmt::format("checkpoint {}: manifest.json is missing (incomplete or not a checkpoint)", where));
   json manifest;
   try {
     manifest = json::parse(read_bytes(directory / "manifest.json"));
   } catch (const json::exception&) {
-    throw UserError(fmt::format("checkpoint {}: manifest.json is corrupt", where));
+    throw CheckpointDamaged(fmt::format("checkpoint {}: manifest.json is corrupt", where));
   }
   // Types are checked before use: nlohmann's value()/get() throw json::type_error on a mismatch.
   if (!manifest.is_object() || !manifest.contains("format") || manifest["format"] != kCheckpointFormat ||
       !manifest.contains("files") || !manifest["files"].is_object())
-    throw UserError(fmt::format("checkpoint {}: manifest.json is not an {} manifest", where, kCheckpointFormat));
+    throw CheckpointDamaged(fmt::format("checkpoint {}: manifest.json is not an {} manifest", where, kCheckpointFormat));
 
   std::map<std::string, std::string> files;
   for (const auto& [name, entry] : manifest["files"].items()) {
     // Only the checkpoint's own files: a name like "/dev/zero" or "../x" must not be opened.
     if (name != "learner.pt" && name != "agent.json" && name != "buffer.bin")
-      throw UserError(fmt::format("checkpoint {}: manifest.json lists an unknown file '{}'", where, name));
+      throw CheckpointDamaged(fmt::format("checkpoint {}: manifest.json lists an unknown file '{}'", where, name));
     if (!entry.is_object() || !entry.contains("bytes") || !entry["bytes"].is_number_unsigned() ||
         !entry.contains("fnv1a64") || !entry["fnv1a64"].is_string())
-      throw UserError(fmt::format("checkpoint {}: manifest.json has a malformed entry for {}", where, name));
+      throw CheckpointDamaged(fmt::format("checkpoint {}: manifest.json has a malformed entry for {}", where, name));
     if (name == "buffer.bin" && !buffer) continue;
     const std::string bytes = read_bytes(directory / name);
     const std::uint64_t expected_size = entry.value("bytes", std::uint64_t{0});
     const std::string expected_hash = entry.value("fnv1a64", "");
     if (bytes.size() != expected_size)
-      throw UserError(fmt::format("checkpoint {}: {} is truncated or altered ({} bytes, the manifest says {})", where,
+      throw CheckpointDamaged(fmt::format("checkpoint {}: {} is truncated or altered ({} bytes, the manifest says {})", where,
                                   name, bytes.size(), expected_size));
     if (fmt::format("{:016x}", fnv1a64(bytes)) != expected_hash)
-      throw UserError(fmt::format("checkpoint {}: {} is corrupt (checksum mismatch)", where, name));
-    files[name] = bytes;
+      throw CheckpointDamaged(fmt::format("checkpoint {}: {} is corrupt (checksum mismatch)", where, name));
+    files[name] = std::move(bytes);
   }
   for (const char* required : {"learner.pt", "agent.json"})
-    if (!files.count(required)) throw UserError(fmt::format("checkpoint {}: the manifest lists no {}", where, required));
+    if (!files.count(required)) throw CheckpointDamaged(fmt::format("checkpoint {}: the manifest lists no {}", where, required));
 
   try {
     agent.learner().load_state(learner_state_from(files["learner.pt"], directory));
@@ -307,7 +336,8 @@ json load_checkpoint(const fs::path& directory, SacAgent& agent, ReplayBuffer* b
     stats_from(agent_json.at("rewards"), agent.rewards().stats(), "reward");
     agent.rewards().set_running_return(agent_json.at("running_return").get<double>());
     if (buffer && files.count("buffer.bin")) {
-      std::istringstream in(files["buffer.bin"]);
+      BytesReader bytes(files["buffer.bin"]);  // not an istringstream: no second copy of a large buffer
+      std::istream in(&bytes);
       buffer->read(in);
     }
     return agent_json.at("trainer");

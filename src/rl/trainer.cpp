@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/seeds.hpp"
 #include "rl/agent.hpp"
@@ -17,6 +18,7 @@
 #include "rl/divergence_guard.hpp"
 #include "rl/epoch_stats.hpp"
 #include "rl/loop_state.hpp"
+#include "rl/memory_budget.hpp"
 #include "rl/policy_evaluation.hpp"
 #include "rl/replay_buffer.hpp"
 #include "rl/run_files.hpp"
@@ -28,6 +30,12 @@ using nlohmann::json;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The replay buffer is the one large allocation: refused with the figures when it cannot fit.
+ReplayBuffer checked_replay_buffer(const config::TrainConfig& config, const core::EnvSpec& spec) {
+  check_training_memory(config, spec.observation_size, spec.action_size);
+  return ReplayBuffer(static_cast<std::size_t>(config.sac.buffer_capacity), spec.observation_size, spec.action_size);
+}
 
 // The training episode in progress.
 struct Episode {
@@ -77,6 +85,12 @@ class Training {
   double learning_rate(double initial) const;
   double evaluate();
   void save_checkpoints(bool improved, bool evaluated);
+  void resume_from_checkpoint();
+  void restore_newest_complete_checkpoint();
+  json restore_checkpoint(const fs::path& checkpoint);
+  void from_json_checked(const json& trainer_state, const fs::path& checkpoint);
+  template <class Write>
+  void write_keeping_last_checkpoint(Write write) const;
   std::string at_env_step() const {
     return fmt::format("epoch {}, env step {}", state_.epoch + 1, state_.env_steps + 1);
   }
@@ -111,8 +125,7 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
       schedule_(config.schedule),
       env_(options.make_env(config.schedule.training_episode_steps)),
       agent_(config, env_->spec().observation_size, env_->spec().action_size, io::derive_seed(config.run.seed, 0)),
-      buffer_(static_cast<std::size_t>(config.sac.buffer_capacity), env_->spec().observation_size,
-              env_->spec().action_size),
+      buffer_(checked_replay_buffer(config, env_->spec())),
       guard_(options.run_dir / "checkpoints", 0),
       action_noise_(0.0, config.exploration.action_noise_std),
       observation_(env_->spec().observation_size),
@@ -126,21 +139,74 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
   state_.explore_rng.seed(io::derive_seed(config.run.seed, 3));
   const fs::path latest = options.run_dir / "checkpoints" / "latest";
   // A run killed before its first checkpoint has nothing to restore: resuming it starts it over.
-  if (options.resume && fs::exists(latest)) {
-    ReplayBuffer* restore_buffer = checkpoint_has_buffer(latest) ? &buffer_ : nullptr;
-    const json trainer_state = load_checkpoint(latest, agent_, restore_buffer);
-    try {
-      from_json(trainer_state, state_);
-    } catch (const json::exception& error) {
-      throw UserError(fmt::format("checkpoint {}: the trainer section of agent.json is unusable ({})",
-                                  latest.string(), error.what()));
-    }
-    progress_rows_ = read_progress_rows(options.run_dir, state_.epoch);
-    guard_.checkpoint_written(state_.epoch);
-    last_checkpoint_epoch_ = state_.epoch;
-    already_complete_ = finished();
-  }
+  if (options.resume && (fs::exists(latest) || fs::exists(previous_checkpoint(latest)))) resume_from_checkpoint();
   if (config.evaluation.every_episodes > 0) eval_env_ = options.make_env(config.evaluation.episode_steps);
+}
+
+// checkpoints/latest, or checkpoints/previous when latest is damaged (said on the log); the trainer's own
+// state and the progress rows up to that epoch.
+void Training::resume_from_checkpoint() {
+  restore_newest_complete_checkpoint();
+  progress_rows_ = read_progress_rows(options_.run_dir, state_.epoch);
+  guard_.checkpoint_written(state_.epoch);
+  last_checkpoint_epoch_ = state_.epoch;
+  already_complete_ = finished();
+}
+
+void Training::restore_newest_complete_checkpoint() {
+  const fs::path latest = options_.run_dir / "checkpoints" / "latest", previous = previous_checkpoint(latest);
+  try {
+    from_json_checked(restore_checkpoint(latest), latest);
+    return;
+  } catch (const CheckpointDamaged& damage) {
+    if (!fs::exists(previous))
+      throw UserError(fmt::format("{}; there is no previous checkpoint to fall back to, so the run cannot resume "
+                                  "(start it over with etank train --overwrite)", damage.what()));
+    try {
+      from_json_checked(restore_checkpoint(previous), previous);
+    } catch (const CheckpointDamaged& older) {
+      throw UserError(fmt::format("{}; the previous one is damaged too ({}), so the run cannot resume",
+                                  damage.what(), older.what()));
+    }
+    if (options_.log)
+      *options_.log << fmt::format("{}: resuming from {} (epoch {}) instead\n", damage.what(), previous.string(),
+                                   state_.epoch);
+    // Not kept: the next checkpoint must not make the damaged one the previous generation.
+    std::error_code ignored;
+    fs::remove_all(latest, ignored);
+  }
+}
+
+// Loads a checkpoint into the agent and the buffer (when it holds one); CheckpointDamaged leaves both as
+// they were: the files are verified before anything is restored.
+json Training::restore_checkpoint(const fs::path& checkpoint) {
+  ReplayBuffer* restore_buffer = checkpoint_has_buffer(checkpoint) ? &buffer_ : nullptr;
+  return load_checkpoint(checkpoint, agent_, restore_buffer);
+}
+
+void Training::from_json_checked(const json& trainer_state, const fs::path& checkpoint) {
+  try {
+    from_json(trainer_state, state_);
+  } catch (const json::exception& error) {
+    throw UserError(fmt::format("checkpoint {}: the trainer section of agent.json is unusable ({})",
+                                checkpoint.string(), error.what()));
+  }
+}
+
+// A file the run cannot write (a full disk, a lost mount) stops it with the cause and what survived.
+template <class Write>
+void Training::write_keeping_last_checkpoint(Write write) const {
+  try {
+    write();
+  } catch (const io::WriteError& failure) {  // not the guard's refusals: they say what was kept themselves
+    const fs::path latest = options_.run_dir / "checkpoints" / "latest";
+    throw UserError(fmt::format("{}; {}", failure.what(),
+                                last_checkpoint_epoch_ > 0
+                                    ? fmt::format("the last complete checkpoint ({}, epoch {}) is unchanged: "
+                                                  "--resume continues from it",
+                                                  latest.string(), last_checkpoint_epoch_)
+                                    : std::string("no checkpoint had been written yet")));
+  }
 }
 
 void Training::start() {
@@ -337,7 +403,7 @@ void Training::end_epoch() {
   epoch_.fill(row);
   row.eval_return = eval_return;
   progress_rows_.push_back(progress_row_text(row));
-  write_progress(options_.run_dir, progress_rows_, port_names_);
+  write_keeping_last_checkpoint([&] { write_progress(options_.run_dir, progress_rows_, port_names_); });
 
   const bool improved = std::isfinite(eval_return) && eval_return > state_.best_score;
   if (improved) state_.best_score = eval_return;
@@ -356,7 +422,7 @@ void Training::end_epoch() {
   // resumed from this point draws exactly what an uninterrupted one does.
   action_noise_.reset();
   agent_.discard_cached_noise();
-  save_checkpoints(improved, evaluation_due);
+  write_keeping_last_checkpoint([&] { save_checkpoints(improved, evaluation_due); });
   if (std::isfinite(row.mean_episode_return)) summary_.last_mean_episode_return = row.mean_episode_return;
   start_epoch_stats();
   epoch_start_ = std::chrono::steady_clock::now();
@@ -373,7 +439,8 @@ void Training::save_checkpoints(bool improved, bool evaluated) {
   const bool policy_is_best = config_.evaluation.policy == config::RunPolicy::best;
   const fs::path checkpoints = options_.run_dir / "checkpoints";
   if (latest_due) {
-    save_checkpoint(checkpoints / "latest", agent_, to_json(state_), config_.run.buffer_checkpoint ? &buffer_ : nullptr);
+    save_checkpoint(checkpoints / "latest", agent_, to_json(state_), config_.run.buffer_checkpoint ? &buffer_ : nullptr,
+                    KeepPrevious::yes);
     if (!policy_is_best) export_deterministic_actor(agent_, options_.run_dir / kPolicyFile);
     guard_.checkpoint_written(state_.epoch);
     last_checkpoint_epoch_ = state_.epoch;

@@ -12,7 +12,7 @@ add_custom_target(etank_build_info
   BYPRODUCTS ${etank_build_info_dir}/runtime/build_info.hpp
   COMMENT "" VERBATIM)
 
-add_library(etank_runtime blas.cpp process.cpp platform.cpp interrupt.cpp)
+add_library(etank_runtime blas.cpp process.cpp platform.cpp interrupt.cpp memory.cpp)
 add_dependencies(etank_runtime etank_build_info)
 target_include_directories(etank_runtime PRIVATE ${etank_build_info_dir})
 target_compile_definitions(etank_runtime PRIVATE ETANK_VERSION_STRING="${PROJECT_VERSION}"

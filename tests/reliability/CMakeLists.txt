@@ -36,7 +36,7 @@ endif()
 # and a lost node, are in tests/slurm).
 if(TARGET etank_rl AND TARGET etank_experiments)
   etank_add_test(reliability_faults_test
-    SOURCES stop_signal_test.cpp
+    SOURCES stop_signal_test.cpp disk_full_test.cpp run_state_test.cpp
     LIBS etank_rl etank_experiments etank_stack etank_config)
   add_dependencies(reliability_faults_test etank)
   etank_use_torch_pch(reliability_faults_test)

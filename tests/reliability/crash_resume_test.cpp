@@ -137,7 +137,9 @@ int check_latest_checkpoint(const fs::path& run, const core::EnvSpec& spec) {
 
 // Hidden entries a kill may leave: atomic-write temporaries and checkpoint staging, never read on resume.
 bool is_known_temporary(const std::string& name) {
-  return name.find(".tmp-") != std::string::npos || name.ends_with(".staging") || name.ends_with(".previous");
+  // .etank.lock: the run directory's lock file, which a kill -9 leaves (its lock dies with the process).
+  return name.find(".tmp-") != std::string::npos || name.ends_with(".staging") || name.ends_with(".previous") ||
+         name == ".etank.lock";
 }
 
 void check_run_directory(const fs::path& run, const core::EnvSpec& spec) {
