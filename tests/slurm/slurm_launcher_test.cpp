@@ -179,5 +179,132 @@ TEST_F(SlurmLauncher, AFailedTaskCancelsItsDependentsAndResubmittingResumes) {
   EXPECT_TRUE(fs::exists(out / "logs" / "slurm" / "train_phi_e0-0.out"));  // and what Slurm's task printed
 }
 
+// Reads the value of a `scontrol show config` setting (e.g. SlurmdPidFile).
+std::string slurm_setting(const std::string& name) {
+  const auto r = run_command("scontrol show config | awk -F' = ' '/^" + name + " /{print $2}'");
+  std::string value = r.output;
+  while (!value.empty() && (value.back() == '\n' || value.back() == ' ')) value.pop_back();
+  return value;
+}
+
+int rows_of(const fs::path& csv) {
+  std::ifstream in(csv);
+  int rows = -1;
+  for (std::string line; std::getline(in, line);) ++rows;
+  return rows;
+}
+
+// A process's parent and children, from /proc (field 4 of /proc/PID/stat is the parent).
+long parent_of(long pid) {
+  const std::string stat = read("/proc/" + std::to_string(pid) + "/stat");
+  if (stat.rfind(')') == std::string::npos) return 0;  // gone meanwhile
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string state;
+  long parent = 0;
+  fields >> state >> parent;
+  return parent;
+}
+
+std::vector<long> children_of(long pid) {
+  std::vector<long> children;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (parent_of(std::stol(name)) == pid) children.push_back(std::stol(name));
+  }
+  return children;
+}
+
+json sessions_of(const fs::path& run) { return read_json(run / "metadata.json").at("sessions"); }
+
+// The study in these tests: the smoke profile with a training long enough to be caught in the middle.
+std::string long_study(const fs::path& out) {
+  return "reproduce pendulum --profile smoke --seeds 0 --set schedule.training_episodes=30 --out " + out.string();
+}
+
+// Preemption: `scontrol requeue` of a training task in the middle of its run. The task stops at the SIGTERM
+// (keeping its last checkpoint), Slurm runs it again (--requeue), it resumes, and the study ends with the files
+// an uninterrupted local run writes.
+TEST_F(SlurmLauncher, ARequeuedTrainingTaskResumesAndTheStudyEndsAsAnUninterruptedOne) {
+  const fs::path out = dir_ / "requeued";
+  const auto submitted = run_etank(long_study(out) + " --launcher slurm");
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.output;
+  const fs::path run = out / "train" / "phi_inf" / "seed_0";
+  for (int tries = 0; tries < 3000 && rows_of(run / "progress.csv") < 3; ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GE(rows_of(run / "progress.csv"), 3) << "training did not start";
+  ASSERT_LT(rows_of(run / "progress.csv"), 30) << "training ended before the requeue";
+  const std::string job = read_json(out / "slurm.json").at("train_phi_inf").get<std::string>();
+  ASSERT_EQ(run_command("scontrol requeue " + job + "_0").exit_code, 0);
+  wait_for_queue_to_drain(out);
+  const auto status = run_etank("status " + out.string());
+  EXPECT_NE(status.output.find("6 of 6 tasks done"), std::string::npos) << status.output;
+  const json sessions = sessions_of(run);
+  ASSERT_EQ(sessions.size(), 2u) << sessions.dump();
+  EXPECT_GE(sessions[1].at("starting_epoch").get<int>(), 2) << "the requeued task started over";
+  EXPECT_NE(read(out / "logs" / "slurm" / "train_phi_inf-0.out").find("interrupted train phi_inf seed 0 (signal 15)"),
+            std::string::npos);
+
+  const fs::path local = dir_ / "uninterrupted";
+  const auto r = run_etank(long_study(local) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"train/phi_inf/seed_0/progress.csv", "train/phi_inf/seed_0/config.yaml",
+                           "train/phi_e0/seed_0/progress.csv", "train/phi_e0/seed_0/config.yaml",
+                           "eval/phi_inf/seed_0/steps.csv", "eval/phi_e0/seed_0/steps.csv",
+                           "eval/phi_e0/seed_0/episodes.csv"}) {
+    EXPECT_EQ(without_times(read(local / file)), without_times(read(out / file))) << file;
+  }
+}
+
+// A node that disappears: slurmd and the task's processes killed at once, as a machine that dies. Slurm still
+// lists the task as RUNNING; `etank status` shows it lost with the resume command; once a node is back,
+// submitting again resumes it and redoes nothing that finished.
+TEST_F(SlurmLauncher, ATaskWhoseNodeDisappearsIsShownLostAndResubmittingResumesIt) {
+  ::setenv("ETANK_TASK_HEARTBEAT_S", "1", 1);  // sbatch passes it on to the tasks
+  const fs::path out = dir_ / "lost";
+  const auto submitted = run_etank(long_study(out) + " --launcher slurm");
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.output;
+  const fs::path run = out / "train" / "phi_e0" / "seed_0";
+  for (int tries = 0; tries < 6000 && rows_of(run / "progress.csv") < 3; ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GE(rows_of(run / "progress.csv"), 3) << "the φ_e0 training did not start";
+  const auto finished_log = fs::last_write_time(out / "logs" / "train_phi_inf_seed_0.log");
+
+  // The machine dies: its slurmd, the job's step daemon, the task and its training, all at once.
+  const std::string slurmd_pid = std::to_string(std::stol(read(slurm_setting("SlurmdPidFile"))));
+  const std::string marker = read(out / "train" / "phi_e0" / ".seed_0.running");
+  const long task_pid = std::stol(marker.substr(marker.find(' ') + 1));
+  std::string kill_all = "kill -9 " + slurmd_pid + " " + std::to_string(parent_of(task_pid)) + " " +
+                         std::to_string(task_pid);
+  for (long child : children_of(task_pid)) kill_all += " " + std::to_string(child);
+  // Whatever happens below, the cluster gets its node back for the tests after this one.
+  struct NodeBack {
+    ~NodeBack() {
+      if (run_command("sinfo -h -o %t | grep -qx idle").exit_code != 0) run_command("slurmd -N localhost");
+    }
+  } node_back;
+  ASSERT_EQ(run_command(kill_all).exit_code, 0) << kill_all;
+  std::this_thread::sleep_for(std::chrono::seconds(5));  // more than three missed heartbeats
+  const auto status = run_etank("status " + out.string());
+  EXPECT_NE(status.output.find("train phi_e0 seed 0"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("lost"), std::string::npos) << status.output;
+  EXPECT_EQ(status.output.find("running"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("resume with: etank reproduce pendulum"), std::string::npos) << status.output;
+
+  // A node is back (the same one, restarted); the study is submitted again.
+  ASSERT_EQ(run_command("slurmd -N localhost").exit_code, 0);
+  for (int tries = 0; tries < 100 && run_command("sinfo -h -o %t | grep -qx idle").exit_code != 0; ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto resumed = run_etank(long_study(out) + " --launcher slurm --wait");
+  ::unsetenv("ETANK_TASK_HEARTBEAT_S");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(fs::last_write_time(out / "logs" / "train_phi_inf_seed_0.log"), finished_log) << "finished work was redone";
+  const json sessions = sessions_of(run);
+  ASSERT_GE(sessions.size(), 2u) << sessions.dump();
+  EXPECT_GE(sessions.back().at("starting_epoch").get<int>(), 2) << "the lost task started over";
+  EXPECT_EQ(rows_of(run / "progress.csv"), 30);
+  EXPECT_NE(run_etank("status " + out.string()).output.find("6 of 6 tasks done"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace etank
