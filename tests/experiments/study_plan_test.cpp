@@ -142,15 +142,19 @@ TEST_F(StudyPlanTest, AFailedTaskStopsTheStudyNamesItsLogAndShowsInStatus) {
   EXPECT_NE(screen.find("resume with: etank reproduce pendulum --out " + dir_.string()), std::string::npos) << screen;
 }
 
-TEST_F(StudyPlanTest, AProcessThatDiedLeavesAnInterruptedTask) {
+// A process that died without recording an outcome leaves a lost task (a clean stop by a signal leaves an
+// interrupted one).
+TEST_F(StudyPlanTest, AProcessThatDiedLeavesALostTask) {
   StudyPlan p = plan({{"train", {shell_task("run", "true")}, {}}});
   write_plan(p);
   fs::create_directories(p.stages[0].tasks[0].output.parent_path());
   // A marker naming this host and a pid that cannot be alive (beyond pid_max).
   std::ofstream(running_marker(p.stages[0].tasks[0].output)) << this_host() << " 99999999\n";
-  EXPECT_EQ(study_status(dir_)[0].state, TaskState::interrupted);
+  EXPECT_EQ(study_status(dir_)[0].state, TaskState::lost);
   mark_running(p.stages[0].tasks[0].output);  // this very process: alive
   EXPECT_EQ(study_status(dir_)[0].state, TaskState::running);
+  mark_interrupted(p.stages[0].tasks[0].output, 15);
+  EXPECT_EQ(study_status(dir_)[0].state, TaskState::interrupted);
 }
 
 TEST(SweepInput, GridsKeepBracketedValuesWholeAndRefuseMalformedOnes) {
