@@ -88,7 +88,7 @@ void BM_DoorRawTransducer(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorRawTransducer)->Unit(benchmark::kMillisecond);
 
-std::unique_ptr<core::Env> make_door(tank::TankMode mode) {
+std::unique_ptr<core::Env> make_door(core::TankMode mode) {
   stack::EnvConfig config;
   config.name = "door";
   config.tank_mode = mode;
@@ -97,9 +97,9 @@ std::unique_ptr<core::Env> make_door(tank::TankMode mode) {
 }
 
 void BM_DoorEnv(benchmark::State& state) {
-  const auto mode = static_cast<tank::TankMode>(state.range(0));
+  const auto mode = static_cast<core::TankMode>(state.range(0));
   auto env = make_door(mode);
-  state.SetLabel(std::string(tank::to_string(mode)));
+  state.SetLabel(std::string(core::to_string(mode)));
   const std::vector<double> actions = episode_actions();
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -113,12 +113,12 @@ void BM_DoorEnv(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kEpisodeSteps);
 }
 BENCHMARK(BM_DoorEnv)
-    ->Arg(static_cast<int>(tank::TankMode::off))
-    ->Arg(static_cast<int>(tank::TankMode::inference))
+    ->Arg(static_cast<int>(core::TankMode::off))
+    ->Arg(static_cast<int>(core::TankMode::inference))
     ->Unit(benchmark::kMillisecond);
 
 void BM_DoorExpertEpisode(benchmark::State& state) {
-  auto env = make_door(tank::TankMode::inference);
+  auto env = make_door(core::TankMode::inference);
   envs::DoorExpert expert(sim::find_asset(envs::kDoorAsset));
   std::vector<double> observation, action(kArmJoints);
   std::uint64_t seed = 0;

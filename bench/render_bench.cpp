@@ -34,7 +34,7 @@ render::FrameSize size_of(int width) { return {width, width * 3 / 4}; }
 void BM_RenderFrame(benchmark::State& state) {
   stack::EnvConfig config;
   config.name = env_name(static_cast<int>(state.range(0)));
-  config.tank_mode = tank::TankMode::inference;
+  config.tank_mode = core::TankMode::inference;
   auto env = stack::make_env(config);
   const core::ResetResult reset = env->reset(0);
   const auto& mujoco = dynamic_cast<const sim::MujocoEnv&>(env->unwrapped());
@@ -93,7 +93,7 @@ BENCHMARK(BM_AgentStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 void BM_Episode(benchmark::State& state) {
   stack::EnvConfig config;
   config.name = env_name(static_cast<int>(state.range(0)));
-  config.tank_mode = tank::TankMode::inference;
+  config.tank_mode = core::TankMode::inference;
   const bool filmed = state.range(1) == 1;
   auto env = stack::make_env(config);
   etank::policies::ZeroPolicy policy(env->spec().action_size);

@@ -45,7 +45,7 @@ struct RawPendulum {
   }
 };
 
-std::unique_ptr<core::Env> make_pendulum(tank::TankMode mode) {
+std::unique_ptr<core::Env> make_pendulum(core::TankMode mode) {
   stack::EnvConfig config;
   config.tank_mode = mode;
   config.tank.initial_energy_j = 1e9;  // never depletes: the gate stays open, every substep is accounted
@@ -71,23 +71,23 @@ void BM_RawMujoco(benchmark::State& state) {
 BENCHMARK(BM_RawMujoco)->Unit(benchmark::kMicrosecond);
 
 void BM_PendulumEnv(benchmark::State& state) {
-  const auto mode = static_cast<tank::TankMode>(state.range(0));
+  const auto mode = static_cast<core::TankMode>(state.range(0));
   auto env = make_pendulum(mode);
-  state.SetLabel(std::string(tank::to_string(mode)));
+  state.SetLabel(std::string(core::to_string(mode)));
   const std::vector<double> actions = episode_actions();
   std::uint64_t seed = 0;
   for (auto _ : state) run_env_episode(*env, actions, seed++);
   state.SetItemsProcessed(state.iterations() * kEpisodeSteps);
 }
 BENCHMARK(BM_PendulumEnv)
-    ->Arg(static_cast<int>(tank::TankMode::off))
-    ->Arg(static_cast<int>(tank::TankMode::inference))
-    ->Arg(static_cast<int>(tank::TankMode::extended_state))
+    ->Arg(static_cast<int>(core::TankMode::off))
+    ->Arg(static_cast<int>(core::TankMode::inference))
+    ->Arg(static_cast<int>(core::TankMode::extended_state))
     ->Unit(benchmark::kMicrosecond);
 
 void BM_Overhead(benchmark::State& state) {
   RawPendulum raw;
-  auto env = make_pendulum(tank::TankMode::inference);
+  auto env = make_pendulum(core::TankMode::inference);
   const std::vector<double> actions = episode_actions();
   using Clock = std::chrono::steady_clock;
   Clock::duration raw_time{}, env_time{};

@@ -13,6 +13,8 @@ namespace {
 
 using etank::tank::GateProfile;
 using etank::tank::TankConfig;
+using etank::tank::TankUpdate;
+using etank::tank::TickStatus;
 
 TankConfig paper() {
   TankConfig config;
@@ -29,17 +31,23 @@ TankConfig banded(GateProfile profile) {
   return config;
 }
 
+// A torque loop reads both statuses every tick: so does the bench (a fault would end it).
+bool faulted(TickStatus gated, const TankUpdate& booked) {
+  return etank::tank::is_fault(gated) | etank::tank::is_fault(booked.status);
+}
+
 template <class Tank>
 void run(benchmark::State& state, Tank& tank, bool with_velocity) {
   const auto dofs = static_cast<std::size_t>(state.range(0));
   std::vector<double> w(dofs, 0.5), w_bar(dofs), qdot(dofs, 0.01), dq(dofs, 0.0001);
   for (auto _ : state) {
-    if (with_velocity) {
-      tank.gate(w, qdot, w_bar);
-    } else {
-      tank.gate(w, w_bar);
+    const TickStatus gated = with_velocity ? tank.gate(w, qdot, w_bar) : tank.gate(w, w_bar);
+    const TankUpdate booked = tank.update_with_displacement(w_bar, dq);
+    benchmark::DoNotOptimize(booked.energy_j);
+    if (faulted(gated, booked)) [[unlikely]] {
+      state.SkipWithError("tank fault");
+      break;
     }
-    benchmark::DoNotOptimize(tank.update_with_displacement(w_bar, dq));
     benchmark::ClobberMemory();
   }
 }
@@ -50,8 +58,13 @@ void BM_TankGateUpdate(benchmark::State& state) {
   etank::tank::EnergyTank tank(paper());
   std::vector<double> w(dofs, 0.5), w_bar(dofs), q0(dofs, 0.1), q1(dofs, 0.1001);
   for (auto _ : state) {
-    tank.gate(w, w_bar);
-    benchmark::DoNotOptimize(tank.update(w_bar, q0, q1));
+    const TickStatus gated = tank.gate(w, w_bar);
+    const TankUpdate booked = tank.update(w_bar, q0, q1);
+    benchmark::DoNotOptimize(booked.energy_j);
+    if (faulted(gated, booked)) [[unlikely]] {
+      state.SkipWithError("tank fault");
+      break;
+    }
     benchmark::ClobberMemory();
   }
 }

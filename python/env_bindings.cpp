@@ -14,7 +14,7 @@
 #include "core/env.hpp"
 #include "sim/model.hpp"
 #include "stack/registry.hpp"
-#include "tank/tank_mode.hpp"
+#include "core/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
 
@@ -95,7 +95,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_m
                               double passivity_tolerance_j, std::optional<std::string> model_file) {
   stack::EnvConfig config;
   config.name = name;
-  config.tank_mode = tank::parse_tank_mode(tank_mode);
+  config.tank_mode = core::parse_tank_mode(tank_mode);
   config.tank = tank_config(tank);
   if (!tank_ports.is_none()) config.tank_ports = tank_ports_of(tank_ports);
   if (force) config.force_field = wrappers::parse_force_field(*force);
@@ -150,7 +150,7 @@ void bind_envs(py::module_& m) {
   m.def("env_names", &stack::known_env_names);
   m.def("tank_modes", [] {
     std::vector<std::string> names;
-    for (tank::TankMode mode : tank::kTankModes) names.emplace_back(tank::to_string(mode));
+    for (core::TankMode mode : core::kTankModes) names.emplace_back(core::to_string(mode));
     return names;
   });
   m.def("asset_directory", [] { return sim::asset_directory().string(); },

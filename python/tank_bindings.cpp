@@ -1,5 +1,7 @@
 // The tanks in Python: EnergyTank and MultiPortTank with every variant of tank/ as keyword arguments, and the
-// task-energy estimator. Bad arguments are ValueErrors naming them (std::invalid_argument is translated).
+// task-energy estimator. Bad arguments are ValueErrors naming them (std::invalid_argument is translated); so
+// is a tick's fault status (the C++ tick returns it and never throws): the tank has then failed closed and
+// latched, and every later gate or update raises until reset().
 #include <pybind11/stl.h>
 
 #include <cstddef>
@@ -16,18 +18,52 @@
 namespace etank::python {
 namespace {
 
+// The tank's sizes for a size mismatch's message: the ported tank's dofs, none for a plain tank.
+template <typename Tank>
+std::string expected_sizes(const Tank& t) {
+  if constexpr (std::is_same_v<Tank, tank::MultiPortTank>) {
+    return " (the ports have " + std::to_string(t.dofs()) + ")";
+  } else {
+    (void)t;
+    return "";
+  }
+}
+
+// A fault status as Python's ValueError. The tank has failed closed and latched (tank/tick_status.hpp);
+// `sizes` says what did not match, for a size mismatch.
+template <typename Tank>
+[[noreturn]] void raise_fault(const Tank& t, const char* call, tank::TickStatus status, const std::string& sizes) {
+  std::string message = std::string(call) + ": ";
+  if (status == tank::TickStatus::fault_latched) {
+    message += "the tank is closed by an earlier fault (" + std::string(tank::to_string(t.fault())) + ": " +
+               std::string(tank::describe(t.fault())) + "); reset() reopens it";
+  } else if (status == tank::TickStatus::fault_size_mismatch) {
+    message += sizes + expected_sizes(t);
+  } else if (status == tank::TickStatus::fault_velocity_required) {
+    message += "this tank has a power limit: pass qdot, the joint velocities";
+  } else {
+    message += std::string(tank::describe(status));
+  }
+  throw py::value_error(message);
+}
+
 // The gate of either tank kind: with q̇ when given (needed, and used, by a power limit).
 template <typename Tank>
-py::array_t<double> gated(const Tank& t, bool needs_velocity, const py::handle& w, const py::handle& qdot) {
+py::array_t<double> gated(Tank& t, const py::handle& w, const py::handle& qdot) {
   const DoubleArray in = as_vector(w, "w");
   py::array_t<double> out(in.size());
   const std::span<double> w_bar(out.mutable_data(), static_cast<std::size_t>(out.size()));
   if (qdot.is_none()) {
-    if (needs_velocity) throw py::value_error("gate: this tank has a power limit: pass qdot, the joint velocities");
-    t.gate(span_of(in), w_bar);
+    const tank::TickStatus status = t.gate(span_of(in), w_bar);
+    if (tank::is_fault(status)) raise_fault(t, "gate", status, "w has " + std::to_string(in.size()) + " entries");
   } else {
     const DoubleArray v = as_vector(qdot, "qdot");
-    t.gate(span_of(in), span_of(v), w_bar);
+    const tank::TickStatus status = t.gate(span_of(in), span_of(v), w_bar);
+    if (tank::is_fault(status)) {
+      raise_fault(t, "gate", status,
+                  "w has " + std::to_string(in.size()) + " entries, qdot (the joint velocity) has " +
+                      std::to_string(v.size()));
+    }
   }
   return out;
 }
@@ -37,22 +73,28 @@ template <typename Tank>
 double updated_with_displacement(Tank& t, const py::handle& w, const py::handle& displacement) {
   const DoubleArray a = as_vector(w, "w");
   const DoubleArray d = as_vector(displacement, "displacement");
-  return t.update_with_displacement(span_of(a), span_of(d));
+  const tank::TankUpdate booked = t.update_with_displacement(span_of(a), span_of(d));
+  if (tank::is_fault(booked.status)) {
+    raise_fault(t, "update_with_displacement", booked.status,
+                "w and displacement have " + std::to_string(a.size()) + " and " + std::to_string(d.size()) +
+                    " entries");
+  }
+  return booked.energy_j;
 }
 
-// update(w, q_before, q_after) of either tank kind, through the displacement.
+// update(w, q_before, q_after) of either tank kind.
 template <typename Tank>
 double updated(Tank& t, const py::handle& w, const py::handle& q_before, const py::handle& q_after) {
   const DoubleArray a = as_vector(w, "w");
   const DoubleArray b = as_vector(q_before, "q_before");
   const DoubleArray c = as_vector(q_after, "q_after");
-  if (b.size() != a.size() || c.size() != a.size()) {
-    throw py::value_error("update: w, q_before and q_after have " + std::to_string(a.size()) + ", " +
-                          std::to_string(b.size()) + " and " + std::to_string(c.size()) + " entries");
+  const tank::TankUpdate booked = t.update(span_of(a), span_of(b), span_of(c));
+  if (tank::is_fault(booked.status)) {
+    raise_fault(t, "update", booked.status,
+                "w, q_before and q_after have " + std::to_string(a.size()) + ", " + std::to_string(b.size()) +
+                    " and " + std::to_string(c.size()) + " entries");
   }
-  std::vector<double> displacement(static_cast<std::size_t>(a.size()));
-  for (std::size_t i = 0; i < displacement.size(); ++i) displacement[i] = c.data()[i] - b.data()[i];
-  return t.update_with_displacement(span_of(a), displacement);
+  return booked.energy_j;
 }
 
 }  // namespace
@@ -86,7 +128,16 @@ void bind_tanks(py::module_& m) {
                                [](const Tank& t) { return std::string(tank::to_string(t.config().smooth_profile)); })
         .def_property_readonly("power_limit_w", [](const Tank& t) { return t.config().power_limit_w; })
         .def_property_readonly("refill_stop_j", [](const Tank& t) { return t.config().refill_stop_j; })
-        .def("reset", &Tank::reset, "back to e0, every book empty");
+        .def_property_readonly(
+            "fault",
+            [](const Tank& t) -> std::optional<std::string> {
+              if (t.fault() == tank::TickStatus::ok) return std::nullopt;
+              return std::string(tank::to_string(t.fault()));
+            },
+            "None, or the fault that closed the tank (e.g. 'fault_nonfinite_torque'): every gate and update "
+            "then raises ValueError until reset()")
+        .def_property_readonly("fault_count", &Tank::fault_count, "faults latched since construction")
+        .def("reset", &Tank::reset, "back to e0, every book empty, a latched fault cleared");
   };
   const char* gate_doc =
       "w̄ = α·w (a new array): α = σ(e), 1 above the band and 0 once the level is at or below the threshold, "
@@ -106,21 +157,8 @@ void bind_tanks(py::module_& m) {
            py::arg("rule") = "no_refill", py::arg("max_energy_j") = py::none(), py::arg("smooth_band_j") = 0.0,
            py::arg("smooth_profile") = "cosine", py::arg("power_limit_w") = py::none(),
            py::arg("refill_stop_j") = py::none())
-      .def(
-          "gate",
-          [](const tank::EnergyTank& t, const py::handle& w, const py::handle& qdot) {
-            return gated(t, t.config().power_limit_w.has_value(), w, qdot);
-          },
-          py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
-      .def(
-          "update",
-          [](tank::EnergyTank& t, const py::handle& w, const py::handle& q_before, const py::handle& q_after) {
-            const DoubleArray a = as_vector(w, "w");
-            const DoubleArray b = as_vector(q_before, "q_before");
-            const DoubleArray c = as_vector(q_after, "q_after");
-            return t.update(span_of(a), span_of(b), span_of(c));
-          },
-          py::arg("w"), py::arg("q_before"), py::arg("q_after"),
+      .def("gate", &gated<tank::EnergyTank>, py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
+      .def("update", &updated<tank::EnergyTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
           "Accounts one interval with w held constant; returns the energy that left the tank [J]")
       .def("update_with_displacement", &updated_with_displacement<tank::EnergyTank>, py::arg("w"),
            py::arg("displacement"));
@@ -143,14 +181,7 @@ void bind_tanks(py::module_& m) {
            "Several named ports sharing one level: ports as the CLI's text ('arm:7@50,gripper:2') or a list of "
            "(name, dofs[, power_limit_w]); the torque vector is the ports' slices in order. power_limit_w "
            "bounds their sum.")
-      .def(
-          "gate",
-          [](const tank::MultiPortTank& t, const py::handle& w, const py::handle& qdot) {
-            bool limited = t.config().power_limit_w.has_value();
-            for (std::size_t p = 0; p < t.port_count(); ++p) limited = limited || t.port(p).power_limit_w;
-            return gated(t, limited, w, qdot);
-          },
-          py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
+      .def("gate", &gated<tank::MultiPortTank>, py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
       .def("update", &updated<tank::MultiPortTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
            "Accounts one interval with w held constant, each port's slice in its own books and the tank's; "
            "returns the net energy that left the tank [J]")

@@ -11,6 +11,8 @@
 //    without bound; with the same tank the controller can put in only what leaves the tank (e0, plus the one
 //    period in which it runs empty), so the arm's energy stays below E(0) + spent (checked each period by the
 //    passivity monitor: Δ(E + e) <= 0).
+// 4. A lost encoder reading: the tank's update refuses the NaN, latches the fault, and every later gate
+//    passes +0.0 — how a torque loop reads the tick's status.
 // Exit status 0 when every check holds.
 #include <etank/tank/energy_tank.hpp>
 #include <etank/tank/passivity_monitor.hpp>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 
 namespace {
 
@@ -76,11 +79,17 @@ struct RunResult {
   bool depleted = false;
   double max_residual_j = 0.0;
   std::size_t violations = 0;
+  etank::tank::TickStatus fault = etank::tank::TickStatus::ok;  // the tank's latched fault, if any
+  int fault_period = -1;                                         // the period it latched in
+  bool zero_torque_after_fault = true;                           // every later τ̄ was +0.0
 };
+
+// The period in which the joint encoder's reading is lost (NaN), for the fault scenario; -1: none.
+constexpr int kNoGlitch = -1;
 
 // Runs the loop for kDurationS; gate = false: the tank measures the energy but passes every torque.
 RunResult run(const char* title, const Gains& gains, std::optional<etank::tank::EnergyTank> tank, bool gate,
-              bool print_table) {
+              bool print_table, int glitch_period = kNoGlitch) {
   // The integrator's energy error per period, well above its ~1e-7 J and far below any real injection.
   etank::tank::PassivityMonitor monitor(1e-5);
   ArmState state;
@@ -95,13 +104,30 @@ RunResult run(const char* title, const Gains& gains, std::optional<etank::tank::
   for (int k = 0; k < periods; ++k) {
     const std::array<double, 1> tau = {impedance_torque_nm(gains, state)};
     std::array<double, 1> tau_bar = tau;
-    if (tank && gate) tank->gate(tau, tau_bar);  // allocation-free: safe in a real-time loop
+    // noexcept and allocation-free: safe in a real-time loop. The status says whether torque passed (ok),
+    // the tank is empty (depleted), or a fault: then τ̄ is already +0.0 and the tank stays closed until
+    // reset(), so even a loop that went on would apply nothing. A ros2_control controller would return
+    // return_type::ERROR here; this one records the fault and carries on to show the closed gate.
+    if (tank && gate) {
+      const etank::tank::TickStatus gated = tank->gate(tau, tau_bar);
+      if (result.fault_period >= 0) {  // closed since an earlier period's fault
+        result.zero_torque_after_fault = result.zero_torque_after_fault && etank::tank::is_fault(gated) &&
+                                         tau_bar[0] == 0.0 && !std::signbit(tau_bar[0]);
+      }
+    }
 
     const ArmState next = advance(state, tau_bar[0]);
     const std::array<double, 1> q_before = {state.q_rad};
-    const std::array<double, 1> q_after = {next.q_rad};
+    std::array<double, 1> q_after = {next.q_rad};
+    if (k == glitch_period) q_after[0] = NAN;  // the encoder's reading is lost
     const double level_before_j = tank ? tank->level() : 0.0;
-    if (tank) tank->update(tau_bar, q_before, q_after);
+    if (tank) {
+      const etank::tank::TankUpdate booked = tank->update(tau_bar, q_before, q_after);
+      if (etank::tank::is_fault(booked.status) && result.fault_period < 0) {
+        result.fault = tank->fault();  // the first cause; later calls report fault_latched
+        result.fault_period = k;
+      }
+    }
     const double level_after_j = tank ? tank->level() : 0.0;
     if (tank) monitor.record(mechanical_energy_j(state) + level_before_j, mechanical_energy_j(next) + level_after_j, 0.0);
     state = next;
@@ -172,6 +198,17 @@ int main() {
               bounded.peak_energy_j, bound_j, bounded.peak_energy_j <= bound_j ? "bounded" : "NOT BOUNDED", e0_j,
               bounded.spent_j - e0_j, bounded.max_residual_j, bounded.violations);
   ok = ok && unbounded.peak_energy_j > 10.0 * bound_j && bounded.peak_energy_j <= bound_j && bounded.violations == 0;
+
+  // 4. A lost encoder reading (NaN) at t = 2 s: the update refuses it and latches the fault, and from the next
+  //    period on the gate passes nothing (+0.0) until reset(). The interval with the bad reading cannot be
+  //    accounted, so the passivity check is not asked of this run.
+  const int glitch_period = static_cast<int>(std::lround(2.0 / kControlPeriodS));
+  const RunResult glitch = run("", nominal, make_tank(e0_j), true, false, glitch_period);
+  std::printf("encoder glitch at t = %.1f s: tank fault %s in period %d, zero torque from then on: %s\n",
+              glitch_period * kControlPeriodS, std::string(etank::tank::to_string(glitch.fault)).c_str(),
+              glitch.fault_period, glitch.zero_torque_after_fault ? "yes" : "NO");
+  ok = ok && glitch.fault == etank::tank::TickStatus::fault_nonfinite_position &&
+       glitch.fault_period == glitch_period && glitch.zero_torque_after_fault;
 
   std::printf("%s\n", ok ? "all checks passed" : "CHECK FAILED");
   return ok ? 0 : 1;

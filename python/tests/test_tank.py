@@ -82,13 +82,33 @@ def test_wrong_shapes_and_types_raise_value_error(w):
 
 def test_size_mismatch_and_non_finite_input_raise_value_error_and_leave_the_tank_unchanged():
     tank = etank.EnergyTank(initial_energy_j=1.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="entries"):
         tank.update([1.0, 2.0], [0.0], [0.0])
-    with pytest.raises(ValueError):
+    assert tank.fault == "fault_size_mismatch"
+    tank.reset()
+    with pytest.raises(ValueError, match="not finite"):
         tank.update([math.nan], [0.0], [1.0])
-    with pytest.raises(ValueError):
+    tank.reset()
+    with pytest.raises(ValueError, match="torque is not finite"):
         tank.gate([math.inf])
     assert tank.level == 1.0 and tank.spent == 0.0
+    assert tank.fault_count == 3
+
+
+def test_a_fault_closes_the_tank_until_reset():
+    tank = etank.EnergyTank(initial_energy_j=10.0)
+    assert tank.fault is None and tank.fault_count == 0
+    with pytest.raises(ValueError, match="joint position"):
+        tank.update([1.0], [0.0], [math.nan])
+    assert tank.fault == "fault_nonfinite_position" and tank.gate_factor == 0.0
+    with pytest.raises(ValueError, match="closed by an earlier fault .fault_nonfinite_position"):
+        tank.gate([1.0])  # a good torque is refused too: the tank is closed
+    with pytest.raises(ValueError, match="closed"):
+        tank.update([1.0], [0.0], [0.5])
+    assert tank.spent == 0.0 and tank.fault_count == 1
+    tank.reset()
+    assert tank.fault is None and tank.fault_count == 1
+    assert np.array_equal(tank.gate([1.0]), [1.0])
 
 
 def test_task_energy_estimator_and_initial_energy_above():

@@ -40,6 +40,8 @@ def test_the_power_limit_needs_the_velocity_and_scales_the_predicted_outflow_to_
     tank = etank.EnergyTank(initial_energy_j=100.0, power_limit_w=5.0)
     with pytest.raises(ValueError, match="qdot"):
         tank.gate([2.0])
+    assert tank.fault == "fault_velocity_required"  # failed closed: the tank stays shut until reset()
+    tank.reset()
     # wᵀq̇ = 20 W predicted; the one factor that brings it to 5 W is 0.25
     assert tank.gate([2.0], [10.0])[0] == pytest.approx(0.5, abs=1e-15)
     assert tank.gate([2.0], [1.0])[0] == 2.0  # 2 W: within the limit
@@ -107,8 +109,9 @@ def test_bad_ports_raise_value_error(ports, message):
 
 def test_a_ported_tank_refuses_wrong_sizes():
     tank = etank.MultiPortTank("arm:2,gripper:1", initial_energy_j=1.0)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="the ports have 3"):
         tank.gate([1.0, 2.0])
+    tank.reset()
     with pytest.raises(ValueError, match="entries"):
         tank.update([1.0, 2.0, 3.0], [0.0, 0.0], [0.0, 0.0, 0.0])
 

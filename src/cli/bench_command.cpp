@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <stdexcept>
 #include <vector>
 
 #include "cli/commands.hpp"
@@ -16,12 +17,15 @@ double tank_step_ns(int dofs, int iterations) {
   config.initial_energy_j = 1e300;  // never depletes: measures the open-gate path
   tank::EnergyTank energy_tank(config);
   std::vector<double> w(dofs, 0.5), w_bar(dofs), q0(dofs, 0.1), q1(dofs, 0.1001);
+  int faults = 0;  // read as a torque loop reads the statuses: each tick's, every tick
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < iterations; ++i) {
-    energy_tank.gate(w, w_bar);
-    energy_tank.update(w_bar, q0, q1);
+    const tank::TickStatus gated = energy_tank.gate(w, w_bar);
+    const tank::TankUpdate booked = energy_tank.update(w_bar, q0, q1);
+    faults += static_cast<int>(tank::is_fault(gated) | tank::is_fault(booked.status));
   }
   const auto stop = std::chrono::steady_clock::now();
+  if (faults > 0) throw std::logic_error(fmt::format("etank bench tank: {} ticks faulted", faults));
   volatile double sink = energy_tank.level();
   (void)sink;
   return std::chrono::duration<double, std::nano>(stop - start).count() / iterations;

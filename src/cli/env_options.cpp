@@ -107,7 +107,7 @@ auto parsed_flag(const char* flag, Parse parse, const std::string& text) {
 stack::EnvConfig to_env_config(const EnvOptions& options, TankFlagCheck check) {
   stack::EnvConfig config;
   config.name = options.env;
-  config.tank_mode = parsed_flag("--tank", tank::parse_tank_mode, options.tank_mode);
+  config.tank_mode = parsed_flag("--tank", core::parse_tank_mode, options.tank_mode);
   config.tank.rule = parsed_flag("--tank-rule", tank::parse_update_rule, options.tank_rule);
   config.tank.initial_energy_j = options.tank_init_j;
   config.tank.threshold_j = options.tank_threshold_j;

@@ -26,7 +26,7 @@
 #include "io/output_dir.hpp"
 #include "runtime/interrupt.hpp"
 #include "stack/registry.hpp"
-#include "tank/tank_mode.hpp"
+#include "core/tank_mode.hpp"
 
 namespace etank::cli {
 namespace {
@@ -123,7 +123,7 @@ void run_evaluate(const EvaluateOptions& o) {
   if (video) sinks.push_back(&*video);
   experiments::StepSinks all_sinks(sinks);
   rollout.step_sink = sinks.empty() ? nullptr : &all_sinks;
-  rollout.on_episode_done = progress_reporter(tank::gates_torque(config.tank_mode));
+  rollout.on_episode_done = progress_reporter(core::gates_torque(config.tank_mode));
   rollout.stop_requested = runtime::interrupt_requested;  // Ctrl-C: the staged output directory is discarded
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, rollout);
 
@@ -143,7 +143,7 @@ void run_evaluate(const EvaluateOptions& o) {
   // The largest ê_N is a task energy e* only when nothing was gated; with the gate it is bounded by e0 (plus at
   // most one interval's energy: the gate acts at the start of an interval).
   const double max_spent_j = summary["task_energy_estimate_j"].get<double>();
-  const std::string energy = tank::gates_torque(config.tank_mode)
+  const std::string energy = core::gates_torque(config.tank_mode)
                                  ? fmt::format("max energy spent {:.4f} J (gated: not a task energy), {} depleted",
                                                max_spent_j, summary["depletions"].get<int>())
                                  : fmt::format("task energy e* (max energy spent) {:.4f} J", max_spent_j);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "io/error.hpp"
 #include "tank/energy_tank.hpp"
 
 namespace etank::cli {
@@ -40,10 +41,16 @@ void run_demo(const DemoOptions& options) {
     const double t = k * options.dt_s;
     const double w[1] = {torque_nm(t)};
     double w_bar[1];
-    energy_tank.gate(w, w_bar);
+    const tank::TickStatus gated = energy_tank.gate(w, w_bar);
     const double q_before[1] = {joint_angle_rad(t)};
     const double q_after[1] = {joint_angle_rad(t + options.dt_s)};
-    const double delta_e = energy_tank.update(w_bar, q_before, q_after);
+    const tank::TankUpdate booked = energy_tank.update(w_bar, q_before, q_after);
+    for (const tank::TickStatus status : {gated, booked.status}) {
+      if (tank::is_fault(status)) {
+        throw UserError(fmt::format("etank tank demo: step {}: {}", k, tank::describe(status)));
+      }
+    }
+    const double delta_e = booked.energy_j;
     fmt::print("{:>4} {:>7.2f} {:>10.4f} {:>10.4f} {:>11.5f} {:>11.5f} {:>11.5f} {:>8.5f}{}\n", k, t, w[0], w_bar[0],
                q_after[0] - q_before[0], delta_e, energy_tank.level(), energy_tank.spent(),
                energy_tank.depleted() ? "  depleted" : "");

@@ -1,5 +1,5 @@
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 add_library(etank_config train_config.cpp train_config_writer.cpp train_config_validation.cpp)
-target_link_libraries(etank_config PUBLIC etank_io etank_tank fmt::fmt PRIVATE yaml-cpp etank_warnings)
+target_link_libraries(etank_config PUBLIC etank_core etank_io etank_tank fmt::fmt PRIVATE yaml-cpp etank_warnings)
 etank_library(etank_config COMPONENT sim)

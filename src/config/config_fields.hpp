@@ -102,9 +102,9 @@ constexpr NameTable<LearnerKind, 2> names_table(LearnerKind) {
   return {{{LearnerKind::autograd, "autograd"}, {LearnerKind::fused, "fused"}}};
 }
 // The tank's own enums keep their names in tank/ (dependency-free); the table is built from them.
-inline NameTable<tank::TankMode, tank::kTankModes.size()> names_table(tank::TankMode) {
-  NameTable<tank::TankMode, tank::kTankModes.size()> table{};
-  for (std::size_t i = 0; i < table.size(); ++i) table[i] = {tank::kTankModes[i], tank::to_string(tank::kTankModes[i])};
+inline NameTable<core::TankMode, core::kTankModes.size()> names_table(core::TankMode) {
+  NameTable<core::TankMode, core::kTankModes.size()> table{};
+  for (std::size_t i = 0; i < table.size(); ++i) table[i] = {core::kTankModes[i], core::to_string(core::kTankModes[i])};
   return table;
 }
 inline NameTable<tank::UpdateRule, 2> names_table(tank::UpdateRule) {

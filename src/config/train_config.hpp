@@ -16,7 +16,7 @@
 
 #include "tank/energy_tank.hpp"
 #include "tank/tank_ports.hpp"
-#include "tank/tank_mode.hpp"
+#include "core/tank_mode.hpp"
 
 namespace etank::config {
 
@@ -47,7 +47,7 @@ struct EnvSection {
 // Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max,
 // --tank-smooth-band, --tank-smooth-profile, --tank-power-limit, --tank-refill-stop, --tank-ports).
 struct TankSection {
-  tank::TankMode mode = tank::TankMode::off;
+  core::TankMode mode = core::TankMode::off;
   double initial_energy_j = 1e6;              // e0 [J]; with mode off the tank only measures ê_k
   double threshold_j = 0.0;                   // ε [J]
   tank::UpdateRule rule = tank::UpdateRule::no_refill;

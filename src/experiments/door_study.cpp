@@ -54,7 +54,7 @@ stack::EnvConfig door_env_config(bool gate, double initial_energy_j, bool field,
   stack::EnvConfig config;
   config.name = "door";
   config.tank.initial_energy_j = initial_energy_j;
-  config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
+  config.tank_mode = gate ? core::TankMode::inference : core::TankMode::off;
   config.passivity_tolerance_j = options.passivity_tolerance_j;
   if (field) config.periodic_force = options.force;
   return config;

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 stack::EnvConfig evaluation_env() {
   stack::EnvConfig config;
   config.name = "pendulum";
-  config.tank_mode = tank::TankMode::off;  // as the study evaluates: e* and the error without the gate
+  config.tank_mode = core::TankMode::off;  // as the study evaluates: e* and the error without the gate
   return config;
 }
 

@@ -163,13 +163,35 @@ void MujocoEnv::run_substep(std::span<const double> action) {
     substep_dq_[i] = displacement_[accounted_dofs_[i]];
     tau_sum_[i] += substep_tau_[i];
   }
-  substep_delta_e_j_ = tank_.update_with_displacement(substep_tau_, substep_dq_);
+  const tank::TankUpdate booked = tank_.update_with_displacement(substep_tau_, substep_dq_);
+  if (tank::is_fault(booked.status)) [[unlikely]] {
+    refuse_tank_fault("update", booked.status, {substep_tau_, "applied torque"}, {substep_dq_, "displacement"});
+  }
+  substep_delta_e_j_ = booked.energy_j;
   substep_port_work_j_ = substep_port_work_j();
+}
+
+// The tank fails closed and never throws (tank/tick_status.hpp); the environment is where a fault becomes the
+// error a user sees, naming the environment, the time and the first non-finite entry.
+void MujocoEnv::refuse_tank_fault(std::string_view call, tank::TickStatus status, TankInput first,
+                                  TankInput second) const {
+  std::string culprit;
+  for (const TankInput& input : {first, second}) {
+    const auto bad = std::find_if(input.values.begin(), input.values.end(), [](double v) { return !std::isfinite(v); });
+    if (bad != input.values.end()) {
+      culprit = fmt::format(" ({}[{}] is {})", input.name, bad - input.values.begin(), *bad);
+      break;
+    }
+  }
+  throw UserError(fmt::format("environment '{}': the energy tank refused the {} at t = {} s: {}{}", spec_.name,
+                              call, data_->time, tank::describe(status), culprit));
 }
 
 void MujocoEnv::gate_controls(std::span<double> ctrl) {
   if (!shaped_gate_) {
-    tank_.gate(ctrl, ctrl);  // the paper's switch: all or nothing, bit for bit as it always was
+    // The paper's switch: all or nothing, bit for bit as it always was.
+    const tank::TickStatus gated = tank_.gate(ctrl, ctrl);
+    if (tank::is_fault(gated)) [[unlikely]] refuse_tank_fault("gate", gated, {ctrl, "actuator control"}, {});
     return;
   }
   // MuJoCo clamps the control (ctrlrange) and the force (forcerange) after the gate, which would undo the
@@ -193,7 +215,10 @@ void MujocoEnv::gate_controls(std::span<double> ctrl) {
   for (std::size_t i = 0; i < accounted_dofs_.size(); ++i) gate_qdot_[i] = data_->qvel[accounted_dofs_[i]];
   // One factor per joint (a ported tank's ports may be limited differently); each control is scaled by the
   // factor of the joint it drives.
-  tank_.gate_factors(gate_tau_, gate_qdot_, gate_factor_);
+  const tank::TickStatus gated = tank_.gate_factors(gate_tau_, gate_qdot_, gate_factor_);
+  if (tank::is_fault(gated)) [[unlikely]] {
+    refuse_tank_fault("gate", gated, {gate_tau_, "joint torque"}, {gate_qdot_, "joint velocity"});
+  }
   for (int a = 0; a < model_->nu; ++a) ctrl[a] *= gate_factor_[actuator_joint_[a]];
 }
 

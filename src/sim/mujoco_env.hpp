@@ -113,6 +113,13 @@ class MujocoEnv : public core::Env {
   void check_action(std::span<const double> action) const;
   void run_substep(std::span<const double> action);
   void gate_controls(std::span<double> ctrl);  // the tank's factor applied to the actuator controls
+  // A tank fault as a UserError naming the call, the time and the first non-finite entry of its inputs.
+  struct TankInput {
+    std::span<const double> values;
+    std::string_view name;
+  };
+  [[noreturn, gnu::cold]] void refuse_tank_fault(std::string_view call, tank::TickStatus status, TankInput first,
+                                                 TankInput second) const;
   void check_shaped_gate_actuators() const;
   void integrate_substep();  // leaves MuJoCo's position/velocity stages computed for the new state
   double substep_port_work_j() const;

@@ -41,7 +41,7 @@ std::unique_ptr<core::Env> make_env(const EnvConfig& config) {
   sim::PhysicsOptions physics;
   physics.tank = validated(config.tank);
   physics.tank_ports = validated(config.tank_ports);
-  physics.gate_enabled = tank::gates_torque(config.tank_mode);
+  physics.gate_enabled = core::gates_torque(config.tank_mode);
   physics.passivity_tolerance_j = config.passivity_tolerance_j;
 
   std::unique_ptr<sim::MujocoEnv> task_env = envs::make_task(config.name, physics, config.model_file);
@@ -55,9 +55,9 @@ std::unique_ptr<core::Env> make_env(const EnvConfig& config) {
     env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), *config.periodic_force);
   }
   env = std::make_unique<wrappers::TimeLimit>(std::move(env), max_steps);
-  if (config.tank_mode == tank::TankMode::extended_termination) {
+  if (config.tank_mode == core::TankMode::extended_termination) {
     env = std::make_unique<wrappers::ExtendedTermination>(std::move(env));
-  } else if (config.tank_mode == tank::TankMode::extended_state) {
+  } else if (config.tank_mode == core::TankMode::extended_state) {
     env = std::make_unique<wrappers::ExtendedState>(std::move(env), config.tank.initial_energy_j);
   }
   return env;

@@ -15,7 +15,7 @@
 #include "core/env.hpp"
 #include "tank/energy_tank.hpp"
 #include "tank/tank_ports.hpp"
-#include "tank/tank_mode.hpp"
+#include "core/tank_mode.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
 
@@ -25,7 +25,7 @@ struct EnvConfig {
   std::string name = "pendulum";
   tank::TankConfig tank;
   std::vector<tank::TankPort> tank_ports;  // named ports of the tank (empty: the paper's single tank)
-  tank::TankMode tank_mode = tank::TankMode::off;
+  core::TankMode tank_mode = core::TankMode::off;
   std::optional<wrappers::ForceFieldConfig> force_field;
   std::optional<wrappers::PeriodicForce> periodic_force;
   double passivity_tolerance_j = 1e-6;

@@ -1,7 +1,6 @@
 add_library(etank_tank
   energy_tank.cpp
   task_energy.cpp
-  tank_mode.cpp
   passivity_monitor.cpp
   energy_books.cpp
   gate_shaping.cpp

@@ -1,5 +1,7 @@
 #include "tank/energy_tank.hpp"
 
+#include "tank/detail/tick_arithmetic.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,25 +20,9 @@ std::string number(double value) {
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-void require_same_size(std::size_t a, std::size_t b, const char* what) {
-  if (a != b) {
-    fail(std::string("energy tank: ") + what + " has " + std::to_string(b) + " entries, torque has " +
-         std::to_string(a));
-  }
-}
-
-void require_finite(std::span<const double> values, const char* what) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) {
-      fail(std::string("energy tank: ") + what + "[" + std::to_string(i) + "] is " + number(values[i]) +
-           " (must be finite)");
-    }
-  }
-}
-
 }  // namespace
 
-std::string_view to_string(UpdateRule rule) {
+std::string_view to_string(UpdateRule rule) noexcept {
   return rule == UpdateRule::exact ? "exact" : "no_refill";
 }
 
@@ -90,7 +76,7 @@ void validate(const TankConfig& c) {
   }
 }
 
-double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) {
+double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) noexcept {
   if (c.rule == UpdateRule::no_refill) return 0.0;
   if (c.refill_stop_j && level_j >= *c.refill_stop_j) return 0.0;
   if (c.max_energy_j) return std::max(0.0, std::min(offered_j, *c.max_energy_j - level_j));
@@ -105,105 +91,123 @@ EnergyTank::EnergyTank(const TankConfig& config)
   validate(config_);
 }
 
-namespace {
-void require_finite_torque(std::span<const double> w) {
-  if (!all_finite(w)) require_finite(w, "torque");  // names the culprit
-}
-}  // namespace
-
-double EnergyTank::gate_factor() const {
-  return level_gate_(level_j_, band_offset_j_);
+TickStatus EnergyTank::refuse(TickStatus fault, std::span<double> out) noexcept {
+  detail::zero_fill(out);
+  return latch_.closed() ? TickStatus::fault_latched : latch_.latch(fault);
 }
 
-double EnergyTank::gate_factor(std::span<const double> w, std::span<const double> qdot) const {
-  require_same_size(w.size(), qdot.size(), "joint velocity");
-  const double level_factor = gate_factor();
-  if (!config_.power_limit_w || level_factor == 0.0) {
-    require_finite_torque(w);
-    return level_factor;
+TankUpdate EnergyTank::refuse_update(TickStatus fault) noexcept {
+  return {latch_.closed() ? TickStatus::fault_latched : latch_.latch(fault), 0.0};
+}
+
+TickStatus EnergyTank::limited_factor(std::span<const double> w, std::span<const double> qdot,
+                                      double& factor) const noexcept {
+  if (w.size() != qdot.size()) [[unlikely]] return TickStatus::fault_size_mismatch;
+  // One pass for the power and the finiteness check of both inputs (with or without a limit, as a
+  // multi-port tank's): any NaN/Inf in w or q̇ makes wᵀq̇ non-finite (inf·0 is NaN), so the entries are looked
+  // at one by one only on that rare path, to name the culprit.
+  const double power_w = detail::dot_interleaved(w, qdot);
+  if (!std::isfinite(power_w)) [[unlikely]] {
+    return detail::classify_fault(
+        {{w, TickStatus::fault_nonfinite_torque}, {qdot, TickStatus::fault_nonfinite_velocity}});
   }
-  // One pass for the power and the finiteness check: any NaN/Inf in w or q̇ makes wᵀq̇ non-finite
-  // (inf·0 is NaN), so the entries are looked at one by one only on that rare path, to name the culprit.
-  const double power_w = dot_interleaved(w, qdot);
-  if (!std::isfinite(power_w)) {
-    require_finite(w, "torque");
-    require_finite(qdot, "joint velocity");
-    fail("energy tank: predicted power overflows (" + number(power_w) + " W)");
+  const double level_factor = this->level_factor();
+  factor = config_.power_limit_w ? power_limited_factor(level_factor, power_w, *config_.power_limit_w)  // 0 at σ = 0
+                                 : level_factor;
+  return TickStatus::ok;
+}
+
+TickStatus EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, w_bar);
+  if (config_.power_limit_w) [[unlikely]] return refuse(TickStatus::fault_velocity_required, w_bar);
+  if (w.size() != w_bar.size()) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, w_bar);
+  if (!detail::all_finite(w)) [[unlikely]] return refuse(TickStatus::fault_nonfinite_torque, w_bar);
+  const double factor = level_factor();
+  detail::scale_torque(factor, w, w_bar);
+  return factor > 0.0 ? TickStatus::ok : TickStatus::depleted;
+}
+
+TickStatus EnergyTank::gate(std::span<const double> w, std::span<const double> qdot,
+                            std::span<double> w_bar) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, w_bar);
+  if (w.size() != w_bar.size()) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, w_bar);
+  double factor = 0.0;
+  const TickStatus status = limited_factor(w, qdot, factor);
+  if (status != TickStatus::ok) [[unlikely]] return refuse(status, w_bar);
+  detail::scale_torque(factor, w, w_bar);
+  return factor > 0.0 ? TickStatus::ok : TickStatus::depleted;
+}
+
+TickStatus EnergyTank::gate_factors(std::span<const double> w, std::span<const double> qdot,
+                                    std::span<double> factor_per_dof) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, factor_per_dof);
+  if (w.size() != factor_per_dof.size()) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, factor_per_dof);
+  double factor = 0.0;
+  const TickStatus status = limited_factor(w, qdot, factor);
+  if (status != TickStatus::ok) [[unlikely]] return refuse(status, factor_per_dof);
+  std::fill(factor_per_dof.begin(), factor_per_dof.end(), factor);
+  return factor > 0.0 ? TickStatus::ok : TickStatus::depleted;
+}
+
+TankUpdate EnergyTank::update(std::span<const double> w, std::span<const double> q_before,
+                              std::span<const double> q_after) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse_update(TickStatus::fault_latched);
+  if (w.size() != q_before.size() || w.size() != q_after.size()) [[unlikely]] {
+    return refuse_update(TickStatus::fault_size_mismatch);
   }
-  return power_limited_factor(level_factor, power_w, *config_.power_limit_w);
-}
-
-bool EnergyTank::gate(std::span<const double> w, std::span<double> w_bar) const {
-  if (config_.power_limit_w) {
-    throw std::logic_error("energy tank: a power limit needs the joint velocity: call gate(w, qdot, w_bar)");
-  }
-  require_same_size(w.size(), w_bar.size(), "gated torque");
-  require_finite_torque(w);
-  const double factor = gate_factor();
-  scale_torque(factor, w, w_bar);
-  return factor > 0.0;
-}
-
-bool EnergyTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
-  require_same_size(w.size(), w_bar.size(), "gated torque");
-  const double factor = gate_factor(w, qdot);
-  scale_torque(factor, w, w_bar);
-  return factor > 0.0;
-}
-
-double EnergyTank::update(std::span<const double> w, std::span<const double> q_before,
-                          std::span<const double> q_after) {
-  require_same_size(w.size(), q_before.size(), "q_before");
-  require_same_size(w.size(), q_after.size(), "q_after");
-  // The books' order (gate_shaping.hpp): the same work as update_with_displacement(w, q_after − q_before).
+  // The books' order (detail/tick_arithmetic.hpp): the same work as update_with_displacement(w, q_after − q_before).
   const double work_j =
-      sum_interleaved(w.size(), [&](std::size_t i) { return w[i] * (q_after[i] - q_before[i]); });
-  // Any NaN/Inf input makes the sum non-finite (inf·0 and inf−inf are NaN): check the rare path only.
-  if (!std::isfinite(work_j)) {
-    require_finite(w, "torque");
-    require_finite(q_before, "q_before");
-    require_finite(q_after, "q_after");
-    fail("energy tank: actuator work overflows (" + number(work_j) + " J)");
+      detail::sum_interleaved(w.size(), [&](std::size_t i) { return w[i] * (q_after[i] - q_before[i]); });
+  // Any NaN/Inf input makes the sum non-finite (inf·0 and inf−inf are NaN): one check, the culprit named on
+  // the rare path. Beyond 2⁶² J no booking is possible (energy_books.hpp).
+  if (!(std::fabs(work_j) <= EnergyBooks::kMaxBookingJ)) [[unlikely]] {
+    return refuse_update(detail::classify_fault({{w, TickStatus::fault_nonfinite_torque},
+                                                 {q_before, TickStatus::fault_nonfinite_position},
+                                                 {q_after, TickStatus::fault_nonfinite_position}}));
   }
   return account(work_j);
 }
 
-double EnergyTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
-  require_same_size(w.size(), displacement.size(), "displacement");
-  const double work_j = dot_interleaved(w, displacement);  // the books' order (gate_shaping.hpp)
-  if (!std::isfinite(work_j)) {
-    require_finite(w, "torque");
-    require_finite(displacement, "displacement");
-    fail("energy tank: actuator work overflows (" + number(work_j) + " J)");
+TankUpdate EnergyTank::update_with_displacement(std::span<const double> w,
+                                                std::span<const double> displacement) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse_update(TickStatus::fault_latched);
+  if (w.size() != displacement.size()) [[unlikely]] return refuse_update(TickStatus::fault_size_mismatch);
+  const double work_j = detail::dot_interleaved(w, displacement);  // the books' order
+  if (!(std::fabs(work_j) <= EnergyBooks::kMaxBookingJ)) [[unlikely]] {
+    return refuse_update(detail::classify_fault(
+        {{w, TickStatus::fault_nonfinite_torque}, {displacement, TickStatus::fault_nonfinite_displacement}}));
   }
   return account(work_j);
 }
 
-double EnergyTank::account(double work_j) {
+TankUpdate EnergyTank::account(double work_j) noexcept {
   if (work_j >= 0.0) {
+    const EnergyBooks::Booking outflow = EnergyBooks::outflow_unchecked(work_j);  // |work_j| <= 2⁶² J
+    if (!books_.try_draw(outflow)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
     // The band level (header), as its offset from the profile's origin: the exact level's offset before the
-    // interval (off the tick's chain) minus the outflow, before the books' round trip.
+    // interval (off the tick's chain) minus the outflow, not the books' round trip.
     band_offset_j_ = level_gate_.band_offset(level_j_) - work_j;
-    const double booked_j = books_.draw(work_j);
     level_j_ = config_.initial_energy_j + books_.change_j();
-    return booked_j;
+    return {TickStatus::ok, outflow.joules};
   }
   // Negative actuator work: what the refill rule accepts flows back into the tank.
   const double inflow_j = accepted_refill_j(config_, level_j_, -work_j);
   if (inflow_j == 0.0) {
     band_offset_j_ = level_gate_.band_offset(level_j_);
-    return 0.0;
+    return {TickStatus::ok, 0.0};
   }
-  const double booked_j = books_.refill(inflow_j);
+  const EnergyBooks::Booking inflow = EnergyBooks::inflow_unchecked(inflow_j);  // <= −work_j <= 2⁶² J
+  if (!books_.try_refill(inflow)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
   level_j_ = config_.initial_energy_j + books_.change_j();
   band_offset_j_ = level_gate_.band_offset(level_j_);
-  return -booked_j;
+  return {TickStatus::ok, -inflow.joules};
 }
 
-void EnergyTank::reset() {
+void EnergyTank::reset() noexcept {
   level_j_ = config_.initial_energy_j;
   band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();
+  latch_.reopen();
 }
 
 }  // namespace etank::tank

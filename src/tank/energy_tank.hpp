@@ -2,8 +2,17 @@
 // The discrete-time virtual energy tank of Zanella et al., "Learning passive policies with virtual energy
 // tanks in robotics" (the "energy sampling approach", Sec. III).
 //
-// Pure C++: no MuJoCo, no torch, no allocation in the per-step calls (gate, update), so that a real robot's
-// torque loop can link this file alone.
+// Pure C++: no MuJoCo, no torch, and neither an allocation nor an exception in the per-step calls (gate,
+// update), so that a real robot's torque loop can link this file alone.
+//
+// Faults (tank/tick_status.hpp). A per-step call never throws: it returns a TickStatus. A non-finite or
+// wrong-sized input fails closed — the gate writes +0.0 into every entry of w̄, the update books nothing —
+// and latches: every later gate writes +0.0 and every later update books nothing until reset(). A loop that
+// ignores the status therefore applies zero torque, never the bad command. Whether the gate needs q̇ (a
+// power limit) is fixed by the config: the gate without q̇ on a power-limited tank is the fault
+// fault_velocity_required, not an exception — a type per configuration would push the choice onto every
+// caller that reads its tank from a config file (ConfiguredTank, the Python module), and the misuse shows
+// on its first tick as a zero torque and a fault.
 //
 // Model. The tank holds a level e_k [J]. Over one sampling interval [kT, (k+1)T) the controller holds a
 // joint torque w_k [N·m or N] constant, and the joints move from q_k to q_{k+1} [rad or m]. Then
@@ -46,12 +55,16 @@
 //                   level (a predicted branch, off that chain): zero torque after depletion and b = 0 as the
 //                   hard switch hold exactly as before.
 // Several ports sharing one level: tank/multi_port_tank.hpp.
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
 
+#include "tank/detail/fault_latch.hpp"
+#include "tank/detail/level_gate.hpp"
 #include "tank/energy_books.hpp"
 #include "tank/gate_shaping.hpp"
+#include "tank/tick_status.hpp"
 
 namespace etank::tank {
 
@@ -62,7 +75,7 @@ enum class UpdateRule {
 };
 
 /// "no_refill" or "exact". Never throws, never allocates.
-std::string_view to_string(UpdateRule rule);
+std::string_view to_string(UpdateRule rule) noexcept;
 /// Parses "no_refill" or "exact".
 /// \throws std::invalid_argument naming the text and the accepted values.
 UpdateRule parse_update_rule(std::string_view text);
@@ -90,68 +103,86 @@ struct TankConfig {
 void validate(const TankConfig& config);
 
 /// The refill rule above: of offered_j >= 0 [J] coming back through the ports with the tank at level_j [J]
-/// at the interval's start, what the tank accepts [J] (0 for no_refill). Pure; never throws or allocates.
-double accepted_refill_j(const TankConfig& config, double level_j, double offered_j);
+/// at the interval's start, what the tank accepts [J] (0 for no_refill). Pure; never allocates.
+double accepted_refill_j(const TankConfig& config, double level_j, double offered_j) noexcept;
 
-/// The tank of one port (one torque vector). Not thread-safe: one tank per controller. After construction
-/// no member function allocates, except when it throws (the message is a std::string).
+/// The tank of one port (one torque vector). Not thread-safe: one tank per controller.
+///
+/// The tick (gate, gate_factors, update, update_with_displacement) is noexcept and allocation-free, and
+/// reports through a TickStatus (tank/tick_status.hpp): a non-finite or wrong-sized input writes +0.0 into
+/// every entry of the output, books nothing and latches the fault, so that every later gate passes nothing
+/// until reset(). Only the constructor throws. Cost of a tick: tens of nanoseconds
+/// (docs/results/tank-bench/).
 class EnergyTank {
  public:
   /// \throws std::invalid_argument as validate().
   explicit EnergyTank(const TankConfig& config);
 
   /// eq:tanksCheck, smoothed over the band if b > 0: writes w̄ = σ(e)·w into w_bar (w itself while the level
-  /// is above the band, +0.0 once level <= ε). w [N·m or N]; w and w_bar may alias.
-  /// \return whether any torque passed (σ > 0).
-  /// \throws std::invalid_argument on size mismatch or non-finite w (w_bar untouched);
-  /// std::logic_error if a power limit is configured (it needs the velocity: use the overload below).
-  bool gate(std::span<const double> w, std::span<double> w_bar) const;
-  /// The same with the power limit applied for the interval ahead: w̄ = α·w, α = gate_factor(w, qdot).
-  /// qdot: joint velocities at the interval's start [rad/s or m/s], as many as w. Without a limit it equals
-  /// gate(w, w_bar). \throws std::invalid_argument on size mismatch or non-finite w, or, with a limit
-  /// active, non-finite q̇ (w_bar untouched).
-  bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
-
-  /// σ(e) of the current level, in [0, 1] (no power limit); inside a band, of the band level (header).
-  /// Never throws.
-  /// For callers that scale something else than the torque itself (a controller's set-points, actuator
-  /// controls).
-  double gate_factor() const;
-  /// α in [0, 1]: σ(e), times the power limit's share if one is configured. Checks sizes and finiteness as
-  /// gate() does. \throws std::invalid_argument.
-  double gate_factor(std::span<const double> w, std::span<const double> qdot) const;
+  /// is above the band, +0.0 once level <= ε). w [N·m or N], w_bar of the same size; w and w_bar may be the
+  /// same span. \return ok (torque passed), depleted (σ = 0), or a fault: fault_size_mismatch,
+  /// fault_nonfinite_torque, fault_velocity_required when a power limit is configured (it needs q̇: use the
+  /// overload below), fault_latched. On a fault every entry of w_bar, whatever its size, is +0.0.
+  [[nodiscard]] TickStatus gate(std::span<const double> w, std::span<double> w_bar) noexcept;
+  /// The same with the power limit applied for the interval ahead: w̄ = α·w, α as gate_factors().
+  /// qdot: joint velocities at the interval's start [rad/s or m/s], as many as w, checked with or without a
+  /// limit (fault_nonfinite_velocity; fault_overflow if wᵀq̇ overflows). Without a limit it otherwise equals
+  /// gate(w, w_bar).
+  [[nodiscard]] TickStatus gate(std::span<const double> w, std::span<const double> qdot,
+                                std::span<double> w_bar) noexcept;
+  /// α ∈ [0, 1] on every entry of factor_per_dof (as many as w): σ(e), times the power limit's share if one
+  /// is configured, for callers that scale something else than the torque itself (a simulator's actuator
+  /// controls). Checks, returns and latches as gate(w, qdot, w_bar); on a fault every factor is +0.0.
+  [[nodiscard]] TickStatus gate_factors(std::span<const double> w, std::span<const double> qdot,
+                                        std::span<double> factor_per_dof) noexcept;
+  /// σ(e) of the current level, in [0, 1] (no power limit); inside a band, of the band level (header); 0
+  /// while a fault is latched. For callers that scale something else than the torque (a controller's
+  /// set-points).
+  double gate_factor() const noexcept { return latch_.closed() ? 0.0 : level_factor(); }
 
   /// Accounts one interval in which the torque w [N·m] was held constant while the joints moved from
   /// q_before to q_after [rad or m] (all three the same size).
-  /// \return the energy that left the tank in this interval [J] (negative for an accepted refill under the
-  /// exact rule). \throws std::invalid_argument on size mismatch or non-finite input (the tank unchanged);
-  /// std::overflow_error past the books' capacity of 2⁶² J (energy_books.hpp; the tank is then unusable).
-  double update(std::span<const double> w, std::span<const double> q_before,
-                std::span<const double> q_after);
-
+  /// \return the status (ok, or fault_size_mismatch, fault_nonfinite_torque, fault_nonfinite_position,
+  /// fault_overflow, fault_latched: nothing booked) and the energy that left the tank in this interval [J]
+  /// (negative for an accepted refill under the exact rule; 0 on a fault).
+  [[nodiscard]] TankUpdate update(std::span<const double> w, std::span<const double> q_before,
+                                  std::span<const double> q_after) noexcept;
   /// As update(), with the displacement Δq = q_after − q_before given directly (e.g. from
-  /// mj_differentiatePos, which handles quaternion joints).
-  double update_with_displacement(std::span<const double> w, std::span<const double> displacement);
+  /// mj_differentiatePos, which handles quaternion joints); fault_nonfinite_displacement for a bad Δq.
+  [[nodiscard]] TankUpdate update_with_displacement(std::span<const double> w,
+                                                    std::span<const double> displacement) noexcept;
 
-  double level() const { return level_j_; }                    ///< e_k [J]
-  double level_change_j() const { return books_.change_j(); }  ///< e_k − e0 [J], exact books (no e0 in it)
-  double spent() const { return books_.spent_j(); }            ///< ê_k [J]: sum of the energy that left
-  double refilled() const { return books_.refilled_j(); }      ///< sum of accepted refills [J] (0: no_refill)
-  const EnergyBooks& books() const { return books_; }          ///< the exact books behind the three above
-  bool depleted() const { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε: the gate passes nothing
-  const TankConfig& config() const { return config_; }
+  double level() const noexcept { return level_j_; }                    ///< e_k [J]
+  double level_change_j() const noexcept { return books_.change_j(); }  ///< e_k − e0 [J], exact (no e0 in it)
+  double spent() const noexcept { return books_.spent_j(); }            ///< ê_k [J]: sum of the energy that left
+  double refilled() const noexcept { return books_.refilled_j(); }  ///< sum of accepted refills [J] (0: no_refill)
+  const EnergyBooks& books() const noexcept { return books_; }      ///< the exact books behind the three above
+  bool depleted() const noexcept { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε: nothing passes
+  const TankConfig& config() const noexcept { return config_; }
+  /// The latched fault (the first since reset()), ok when none: while it is not ok every gate passes nothing.
+  TickStatus fault() const noexcept { return latch_.cause(); }
+  /// Faults latched since construction (reset() clears the latch, not the count).
+  std::uint64_t fault_count() const noexcept { return latch_.count(); }
 
-  /// Back to e0, nothing spent: call at every episode reset. Never throws.
-  void reset();
+  /// Back to e0, nothing spent, the fault latch open: call at every episode reset.
+  void reset() noexcept;
 
  private:
-  double account(double power_work_j);  // applies the update rule to wᵀΔq
+  double level_factor() const noexcept { return level_gate_(level_j_, band_offset_j_); }
+  // The gate's α from the checked inputs, or a fault (not yet latched).
+  TickStatus limited_factor(std::span<const double> w, std::span<const double> qdot, double& factor) const noexcept;
+  // A fault: zeroes `out` (every entry), latches (if still open); fault_latched if it already was. Cold and
+  // out of line, so that each check on the common path is one predicted branch.
+  [[gnu::cold, gnu::noinline]] TickStatus refuse(TickStatus fault, std::span<double> out) noexcept;
+  [[gnu::cold, gnu::noinline]] TankUpdate refuse_update(TickStatus fault) noexcept;  // books nothing
+  TankUpdate account(double work_j) noexcept;  // applies the update rule to wᵀΔq, |wᵀΔq| <= 2⁶² J
 
   TankConfig config_;
-  LevelGate level_gate_;
+  detail::LevelGate level_gate_;
   EnergyBooks books_;
   double level_j_;       // e0 + books_.change_j(), kept for the gate's ends and depleted()
   double band_offset_j_;  // the band level (header) minus the profile's origin (LevelGate::band_offset)
+  detail::FaultLatch latch_;
 };
 
 }  // namespace etank::tank

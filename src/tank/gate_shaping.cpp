@@ -1,11 +1,13 @@
 #include "tank/gate_shaping.hpp"
 
+#include "tank/detail/tick_arithmetic.hpp"
+
 #include <stdexcept>
 #include <string>
 
 namespace etank::tank {
 
-std::string_view to_string(GateProfile profile) {
+std::string_view to_string(GateProfile profile) noexcept {
   return profile == GateProfile::linear ? "linear" : "cosine";
 }
 
@@ -16,16 +18,16 @@ GateProfile parse_gate_profile(std::string_view text) {
                               "' (expected linear or cosine)");
 }
 
-double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) {
+double level_gate_factor(double level_j, double threshold_j, double band_j, GateProfile profile) noexcept {
   if (level_j <= threshold_j) return 0.0;
   if (level_j >= threshold_j + band_j) return 1.0;
   return band_profile((level_j - threshold_j) / band_j, profile);
 }
 
 double power_limited_factor(double level_factor, std::span<const double> w, std::span<const double> qdot,
-                            double max_power_w) {
+                            double max_power_w) noexcept {
   // wᵀq̇: the power the ungated torque would draw at the interval's start.
-  return power_limited_factor(level_factor, dot_interleaved(w, qdot), max_power_w);
+  return power_limited_factor(level_factor, detail::dot_interleaved(w, qdot), max_power_w);
 }
 
 }  // namespace etank::tank

@@ -1,5 +1,7 @@
 #include "tank/multi_port_tank.hpp"
 
+#include "tank/detail/tick_arithmetic.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,45 +57,46 @@ std::size_t MultiPortTank::port_index(std::string_view name) const {
   fail("multi-port tank: no port '" + std::string(name) + "' (ports: " + known + ")");
 }
 
-void MultiPortTank::refuse_dofs(std::size_t size, const char* what) const {
-  fail(std::string("multi-port tank: ") + what + " has " + std::to_string(size) + " entries, the ports have " +
-       std::to_string(dofs_));
+TickStatus MultiPortTank::refuse(TickStatus fault, std::span<double> out) noexcept {
+  detail::zero_fill(out);
+  return latch_.closed() ? TickStatus::fault_latched : latch_.latch(fault);
 }
 
-double MultiPortTank::gate_factor() const {
-  return level_gate_(level_j_, band_offset_j_);
+TankUpdate MultiPortTank::refuse_update(TickStatus fault) noexcept {
+  return {latch_.closed() ? TickStatus::fault_latched : latch_.latch(fault), 0.0};
 }
 
-bool MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) const {
-  if (limited_) {
-    throw std::logic_error("multi-port tank: a power limit needs the joint velocity: call gate(w, qdot, w_bar)");
+TickStatus MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) noexcept {
+  if (w.size() != dofs_ || w_bar.size() != dofs_) [[unlikely]] {
+    return refuse(latch_.closed() ? TickStatus::fault_latched : TickStatus::fault_size_mismatch, w_bar);
   }
-  require_dofs(w.size(), "torque");
-  require_dofs(w_bar.size(), "gated torque");
-  if (!all_finite(w)) [[unlikely]] {  // then names the culprit
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      if (!std::isfinite(w[i])) fail("multi-port tank: torque[" + std::to_string(i) + "] is not finite");
-    }
-  }
-  const double factor = gate_factor();
-  scale_torque(factor, w, w_bar);
-  return factor > 0.0;
+  return gate_by_level(w, w_bar);
 }
 
-inline double MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot) const {
-  require_dofs(w.size(), "torque");
-  require_dofs(qdot.size(), "joint velocity");
-  const double level_factor = gate_factor();
+TickStatus MultiPortTank::gate_by_level(std::span<const double> v, std::span<double> v_bar) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, v_bar);
+  if (limited_) [[unlikely]] return refuse(TickStatus::fault_velocity_required, v_bar);
+  if (v.size() != v_bar.size()) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, v_bar);
+  if (!detail::all_finite(v)) [[unlikely]] return refuse(TickStatus::fault_nonfinite_torque, v_bar);
+  const double factor = level_gate_(level_j_, band_offset_j_);
+  detail::scale_torque(factor, v, v_bar);
+  return factor > 0.0 ? TickStatus::ok : TickStatus::depleted;
+}
+
+inline TickStatus MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot,
+                                                 double& total_share) noexcept {
+  if (w.size() != dofs_ || qdot.size() != dofs_) [[unlikely]] return TickStatus::fault_size_mismatch;
+  const double level_factor = level_gate_(level_j_, band_offset_j_);
   // Pass 1: the ports' own factors and the total outflow they predict; pass 2 (the caller) applies the
   // total's share. No storage per call.
   double predicted_w = 0.0;  // Σ min(max(0, σ w_pᵀq̇_p), P_p) [W] (header)
   // Σ w_pᵀq̇_p before any factor: NaN/Inf anywhere in w or q̇ makes it non-finite, while the predicted
   // outflows alone would hide a NaN (max(0, NaN) is 0) and let it through to w̄.
   double ungated_power_w = 0.0;
-  for (const Port& port : ports_) {
+  for (Port& port : ports_) {
     // w_pᵀq̇_p once: the port's limit and its predicted outflow both need it. Without a limit (+inf) the
     // factor is σ. In the books' order: with one port, the same factor as an EnergyTank.
-    const double power_w = dot_interleaved(slice(w, port), slice(qdot, port));
+    const double power_w = detail::dot_interleaved(slice(w, port), slice(qdot, port));
     port.factor = power_limited_factor(level_factor, power_w, port.limit_w);
     ungated_power_w += power_w;
     // The port's predicted power σ w_pᵀq̇_p, or its limit P_p when that binds (what α_p w_pᵀq̇_p is, to the
@@ -102,44 +105,76 @@ inline double MultiPortTank::compute_factors(std::span<const double> w, std::spa
     predicted_w += level_power_w <= port.limit_w ? std::max(0.0, level_power_w) : port.limit_w;
   }
   if (!std::isfinite(ungated_power_w) || !std::isfinite(predicted_w)) [[unlikely]] {
-    for (std::size_t i = 0; i < w.size(); ++i) {
-      if (!std::isfinite(w[i]) || !std::isfinite(qdot[i])) {
-        fail("multi-port tank: torque or joint velocity [" + std::to_string(i) + "] is not finite");
-      }
-    }
-    fail("multi-port tank: predicted power overflows");
+    return detail::classify_fault(
+        {{w, TickStatus::fault_nonfinite_torque}, {qdot, TickStatus::fault_nonfinite_velocity}});
   }
-  return predicted_w > total_limit_w_ ? total_limit_w_ / predicted_w : 1.0;
+  total_share = predicted_w > total_limit_w_ ? total_limit_w_ / predicted_w : 1.0;
+  return TickStatus::ok;
 }
 
-bool MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const {
-  require_dofs(w_bar.size(), "gated torque");
-  const double total_share = compute_factors(w, qdot);
+TickStatus MultiPortTank::gate(std::span<const double> w, std::span<const double> qdot,
+                               std::span<double> w_bar) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, w_bar);
+  if (w_bar.size() != dofs_) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, w_bar);
+  double total_share = 1.0;
+  const TickStatus status = compute_factors(w, qdot, total_share);
+  if (status != TickStatus::ok) [[unlikely]] return refuse(status, w_bar);  // nothing written yet: w may alias
   bool passed = false;
   for (const auto& port : ports_) {
     const double factor = port.factor * total_share;  // exact when there is no total limit (share 1)
-    scale_torque(factor, slice(w, port), slice(w_bar, port));
+    detail::scale_torque(factor, slice(w, port), slice(w_bar, port));
     passed = passed || factor > 0.0;
   }
-  return passed;
+  return passed ? TickStatus::ok : TickStatus::depleted;
 }
 
-bool MultiPortTank::gate_factors(std::span<const double> w, std::span<const double> qdot,
-                                 std::span<double> factor_per_dof) const {
-  require_dofs(factor_per_dof.size(), "factor per dof");
-  const double total_share = compute_factors(w, qdot);
+TickStatus MultiPortTank::gate_factors(std::span<const double> w, std::span<const double> qdot,
+                                       std::span<double> factor_per_dof) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, factor_per_dof);
+  if (factor_per_dof.size() != dofs_) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, factor_per_dof);
+  double total_share = 1.0;
+  const TickStatus status = compute_factors(w, qdot, total_share);
+  if (status != TickStatus::ok) [[unlikely]] return refuse(status, factor_per_dof);
   bool passed = false;
   for (const auto& port : ports_) {
     const double factor = port.factor * total_share;  // as gate() applies it
     std::ranges::fill(slice(factor_per_dof, port), factor);
     passed = passed || factor > 0.0;
   }
-  return passed;
+  return passed ? TickStatus::ok : TickStatus::depleted;
 }
 
-double MultiPortTank::update_with_displacement(std::span<const double> w, std::span<const double> displacement) {
-  require_dofs(w.size(), "torque");
-  require_dofs(displacement.size(), "displacement");
+TankUpdate MultiPortTank::update_with_displacement(std::span<const double> w,
+                                                   std::span<const double> displacement) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse_update(TickStatus::fault_latched);
+  if (w.size() != dofs_ || displacement.size() != dofs_) [[unlikely]] {
+    return refuse_update(TickStatus::fault_size_mismatch);
+  }
+  return account(
+      [&](const Port& port) { return detail::dot_interleaved(slice(w, port), slice(displacement, port)); },
+      {{w, TickStatus::fault_nonfinite_torque}, {displacement, TickStatus::fault_nonfinite_displacement}});
+}
+
+TankUpdate MultiPortTank::update(std::span<const double> w, std::span<const double> q_before,
+                                 std::span<const double> q_after) noexcept {
+  if (latch_.closed()) [[unlikely]] return refuse_update(TickStatus::fault_latched);
+  if (w.size() != dofs_ || q_before.size() != dofs_ || q_after.size() != dofs_) [[unlikely]] {
+    return refuse_update(TickStatus::fault_size_mismatch);
+  }
+  return account(
+      [&](const Port& port) {
+        const std::size_t first = port.first;
+        return detail::sum_interleaved(port.dofs, [&](std::size_t i) {
+          return w[first + i] * (q_after[first + i] - q_before[first + i]);  // as EnergyTank::update
+        });
+      },
+      {{w, TickStatus::fault_nonfinite_torque},
+       {q_before, TickStatus::fault_nonfinite_position},
+       {q_after, TickStatus::fault_nonfinite_position}});
+}
+
+template <class PortWork>
+TankUpdate MultiPortTank::account(PortWork port_work, std::initializer_list<detail::TickInput> inputs) noexcept {
   // Every port's work and outflow booking before anything is booked: a non-finite or absurd work leaves the
   // tank unchanged. The outflows are converted once each: booked in the port's books, and their sum in the
   // tank's once, so that the ports' books add up to the tank's exactly.
@@ -147,13 +182,13 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
   double outflow_j = 0.0;  // Σ of the ports' outflows as computed, for the band level (energy_tank.hpp)
   EnergyBooks::Booking drawn{0, 0.0};
   for (Port& port : ports_) {
-    const double work_j = dot_interleaved(slice(w, port), slice(displacement, port));  // an EnergyTank's quanta
+    const double work_j = port_work(port);  // an EnergyTank's quanta
     port.work_j = work_j;
-    if (!(std::fabs(work_j) <= std::numeric_limits<double>::max())) [[unlikely]] {
-      fail("multi-port tank: actuator work of port '" + port.config.name + "' is not finite");
+    if (!(std::fabs(work_j) <= EnergyBooks::kMaxBookingJ)) [[unlikely]] {
+      return refuse_update(detail::classify_fault(inputs));
     }
     if (work_j >= 0.0) {
-      port.outflow = EnergyBooks::outflow(work_j);
+      port.outflow = EnergyBooks::outflow_unchecked(work_j);
       drawn.quanta += port.outflow.quanta;
       drawn.joules += port.outflow.joules;
       outflow_j += work_j;
@@ -162,38 +197,56 @@ double MultiPortTank::update_with_displacement(std::span<const double> w, std::s
       offered_j -= work_j;
     }
   }
-  // The tank's books first: they check the capacity for every port's (each port's spent is a part of the
-  // tank's), and the level does not wait for the ports' books.
-  books_.draw(drawn);
-  for (Port& port : ports_) port.books.draw_part(port.outflow);  // a port offering energy draws 0
-  double net_j = drawn.joules;
-  const double offset_before_j = level_gate_.band_offset(level_j_);
-  level_j_ = config_.initial_energy_j + books_.change_j();
   if (offered_j == 0.0) {
+    // The tank's books first: they check the capacity for every port's (each port's spent is a part of the
+    // tank's), and the level does not wait for the ports' books. A sum past 2⁶² J books nothing anywhere.
+    if (!books_.try_draw(drawn)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
+    for (Port& port : ports_) port.books.draw_part(port.outflow);  // a port offering energy draws 0
+    const double offset_before_j = level_gate_.band_offset(level_j_);
+    level_j_ = config_.initial_energy_j + books_.change_j();
     band_offset_j_ = offset_before_j - outflow_j;
-    return net_j;
+    return {TickStatus::ok, drawn.joules};
   }
-  // Then what comes back: the shared rule decides on the total, credited in port order.
-  double accepted_j = accepted_refill_j(config_, level_j_, offered_j);
-  for (auto& port : ports_) {
-    if (accepted_j <= 0.0) break;
-    if (port.work_j >= 0.0) continue;
+  return account_with_refill(drawn, offered_j);
+}
+
+TankUpdate MultiPortTank::account_with_refill(const EnergyBooks::Booking& drawn, double offered_j) noexcept {
+  // What comes back: the shared rule decides on the total offered, with the level after this interval's
+  // outflows, and the accepted energy is credited to the offering ports in port order. Everything is
+  // converted and checked against the books' capacity before any book takes a quantum.
+  if (!books_.can_draw(drawn)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
+  const double level_after_outflows_j =
+      config_.initial_energy_j + EnergyBooks::to_joules(books_.change_quanta() - drawn.quanta);
+  double accepted_j = accepted_refill_j(config_, level_after_outflows_j, offered_j);
+  EnergyBooks::Booking credited{0, 0.0};
+  for (Port& port : ports_) {
+    port.inflow = {0, 0.0};
+    if (accepted_j <= 0.0 || port.work_j >= 0.0) continue;
     const double inflow_j = std::min(-port.work_j, accepted_j);
     accepted_j -= inflow_j;
-    const EnergyBooks::Booking booking = EnergyBooks::inflow(inflow_j);
-    port.books.refill(booking);
-    net_j -= books_.refill(booking);
+    port.inflow = EnergyBooks::inflow_unchecked(inflow_j);  // <= −work_j <= 2⁶² J
+    credited.quanta += port.inflow.quanta;
+  }
+  if (!books_.can_refill(credited)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
+  books_.draw_part(drawn);  // checked above
+  books_.refill_part(credited);
+  double net_j = drawn.joules;
+  for (Port& port : ports_) {
+    port.books.draw_part(port.outflow);
+    port.books.refill_part(port.inflow);
+    net_j -= port.inflow.joules;
   }
   level_j_ = config_.initial_energy_j + books_.change_j();
   band_offset_j_ = level_gate_.band_offset(level_j_);
-  return net_j;
+  return {TickStatus::ok, net_j};
 }
 
-void MultiPortTank::reset() {
+void MultiPortTank::reset() noexcept {
   level_j_ = config_.initial_energy_j;
   band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();
   for (auto& port : ports_) port.books.reset();
+  latch_.reopen();
 }
 
 }  // namespace etank::tank

@@ -21,8 +21,11 @@
 // brings it to P_max T. The bound stated in gate_shaping.hpp holds for each port and for the sum.
 //
 // Books are exact (tank/energy_books.hpp): the ports' books add up to the tank's to the quantum. Nothing
-// allocates after construction.
+// allocates after construction. The tick never throws: faults are statuses and latch, as an EnergyTank's
+// (tank/energy_tank.hpp, tank/tick_status.hpp).
 #include <cstddef>
+#include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <span>
@@ -30,13 +33,19 @@
 #include <string_view>
 #include <vector>
 
+#include "tank/detail/fault_latch.hpp"
+#include "tank/detail/level_gate.hpp"
 #include "tank/energy_tank.hpp"
 #include "tank/tank_ports.hpp"
+#include "tank/tick_status.hpp"
 
 namespace etank::tank {
 
 /// Several ports sharing one level (rules above). Not thread-safe. Allocates only in its constructor and in
-/// port_index() (and in the message of an exception); gate and update never do.
+/// port_index() (and in the message of an exception); only they throw. The tick (gate, gate_by_level,
+/// gate_factors, update, update_with_displacement) is noexcept and fails closed as an EnergyTank's
+/// (tank/tick_status.hpp): on a fault every entry of the output is +0.0, nothing is booked, and the tank
+/// latches until reset().
 class MultiPortTank {
  public:
   /// shared: e0, ε, rule, e_max, smooth band, refill stop and the total power limit; ports in the order of
@@ -45,44 +54,61 @@ class MultiPortTank {
   /// validate(TankConfig) refuses).
   MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports);
 
-  std::size_t dofs() const { return dofs_; }               ///< the torque vector's size: Σ ports' dofs
-  std::size_t port_count() const { return ports_.size(); }
+  std::size_t dofs() const noexcept { return dofs_; }  ///< the torque vector's size: Σ ports' dofs
+  std::size_t port_count() const noexcept { return ports_.size(); }
   /// \pre index < port_count() (not checked), as for every per-port accessor below.
-  const TankPort& port(std::size_t index) const { return ports_[index].config; }
+  const TankPort& port(std::size_t index) const noexcept { return ports_[index].config; }
   /// The index of the port called `name`. \throws std::invalid_argument listing the ports.
   std::size_t port_index(std::string_view name) const;
-  double port_spent(std::size_t index) const { return ports_[index].books.spent_j(); }        ///< [J]
-  double port_refilled(std::size_t index) const { return ports_[index].books.refilled_j(); }  ///< [J]
-  const EnergyBooks& port_books(std::size_t index) const { return ports_[index].books; }
+  double port_spent(std::size_t index) const noexcept { return ports_[index].books.spent_j(); }  ///< [J]
+  double port_refilled(std::size_t index) const noexcept { return ports_[index].books.refilled_j(); }  ///< [J]
+  const EnergyBooks& port_books(std::size_t index) const noexcept { return ports_[index].books; }
+  /// Whether the gate needs q̇: a power limit of the tank or of any port (fixed at construction).
+  bool has_power_limit() const noexcept { return limited_; }
 
-  /// As EnergyTank::gate: w̄ = σ(e)·w for every port. \throws std::invalid_argument on size mismatch or
-  /// non-finite w; std::logic_error if any power limit is configured (they need the velocity).
-  bool gate(std::span<const double> w, std::span<double> w_bar) const;
+  /// As EnergyTank::gate: w̄ = σ(e)·w for every port, w and w_bar of dofs() entries (may be the same span).
+  /// \return ok, depleted, or fault_size_mismatch, fault_nonfinite_torque, fault_velocity_required (any
+  /// power limit needs q̇), fault_latched — then every entry of w_bar is +0.0.
+  [[nodiscard]] TickStatus gate(std::span<const double> w, std::span<double> w_bar) noexcept;
+  /// σ(e)·v for a vector v of any size (v and v_bar the same size): without power limits every port shares
+  /// σ, so a simulator may scale its actuator controls with it. Faults as gate(w, w_bar).
+  [[nodiscard]] TickStatus gate_by_level(std::span<const double> v, std::span<double> v_bar) noexcept;
   /// With the power limits for the interval ahead (qdot: velocities at its start [rad/s or m/s], dofs()
-  /// entries like w and w_bar). \return whether any torque passed. \throws std::invalid_argument on size
-  /// mismatch or non-finite w or q̇ (w_bar untouched).
-  bool gate(std::span<const double> w, std::span<const double> qdot, std::span<double> w_bar) const;
+  /// entries like w and w_bar). \return as gate(w, w_bar), fault_nonfinite_velocity for a bad q̇ and
+  /// fault_overflow for a predicted power that overflows.
+  [[nodiscard]] TickStatus gate(std::span<const double> w, std::span<const double> qdot,
+                                std::span<double> w_bar) noexcept;
   /// The factors that gate() applies, one per entry of the torque vector (each port's α_p over its slice),
   /// for callers that scale something else than the torque itself (a simulator's actuator controls).
-  /// Checks as gate() does. \return whether any factor is > 0.
-  bool gate_factors(std::span<const double> w, std::span<const double> qdot,
-                    std::span<double> factor_per_dof) const;
-  double gate_factor() const;  ///< σ(e) of the shared level, in [0, 1]; never throws
+  /// Checks, returns and latches as gate(w, qdot, w_bar); on a fault every factor is +0.0.
+  [[nodiscard]] TickStatus gate_factors(std::span<const double> w, std::span<const double> qdot,
+                                        std::span<double> factor_per_dof) noexcept;
+  /// σ(e) of the shared level, in [0, 1]; 0 while a fault is latched.
+  double gate_factor() const noexcept { return latch_.closed() ? 0.0 : level_gate_(level_j_, band_offset_j_); }
 
   /// Accounts one interval (torque w [N·m] held, displacement Δq [rad], dofs() entries each).
-  /// \return the net energy that left the tank [J]. \throws std::invalid_argument on size mismatch or a
-  /// non-finite port work (std::overflow_error past the books' capacity).
-  double update_with_displacement(std::span<const double> w, std::span<const double> displacement);
+  /// \return the status (ok, or fault_size_mismatch, fault_nonfinite_torque, fault_nonfinite_displacement,
+  /// fault_overflow, fault_latched: nothing booked in any book) and the net energy that left the tank [J].
+  [[nodiscard]] TankUpdate update_with_displacement(std::span<const double> w,
+                                                    std::span<const double> displacement) noexcept;
+  /// The same from the positions before and after [rad or m] (Δq = q_after − q_before, in the books' order:
+  /// the same quanta as update_with_displacement); fault_nonfinite_position for a bad q.
+  [[nodiscard]] TankUpdate update(std::span<const double> w, std::span<const double> q_before,
+                                  std::span<const double> q_after) noexcept;
 
-  double level() const { return level_j_; }                    ///< e_k [J], shared by the ports
-  double level_change_j() const { return books_.change_j(); }  ///< e_k − e0 [J], exact
-  double spent() const { return books_.spent_j(); }            ///< ê_k [J]: Σ over the ports, exactly
-  double refilled() const { return books_.refilled_j(); }      ///< accepted refills [J]
-  const EnergyBooks& books() const { return books_; }
-  bool depleted() const { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε
-  const TankConfig& config() const { return config_; }
-  /// Back to e0 with every book empty. Never throws.
-  void reset();
+  double level() const noexcept { return level_j_; }                    ///< e_k [J], shared by the ports
+  double level_change_j() const noexcept { return books_.change_j(); }  ///< e_k − e0 [J], exact
+  double spent() const noexcept { return books_.spent_j(); }            ///< ê_k [J]: Σ over the ports, exactly
+  double refilled() const noexcept { return books_.refilled_j(); }      ///< accepted refills [J]
+  const EnergyBooks& books() const noexcept { return books_; }
+  bool depleted() const noexcept { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε
+  const TankConfig& config() const noexcept { return config_; }
+  /// The latched fault (the first since reset()), ok when none: while it is not ok every gate passes nothing.
+  TickStatus fault() const noexcept { return latch_.cause(); }
+  /// Faults latched since construction (reset() clears the latch, not the count).
+  std::uint64_t fault_count() const noexcept { return latch_.count(); }
+  /// Back to e0 with every book empty and the fault latch open.
+  void reset() noexcept;
 
  private:
   // The tick's fields first: gate and update read them for every port, the name and the books less often.
@@ -91,31 +117,36 @@ class MultiPortTank {
     std::size_t dofs = 0;
     double limit_w = kNoLimit;  // the limit its factor applies: its own, or with one port the tighter of its
                                 // own and the total; +inf without one (the factor is then σ, no branch)
-    mutable double factor = 0.0;  // gate's scratch between its two passes: its own factor (no storage per call)
-    double work_j = 0.0;          // update's scratch between its passes: this interval's w_pᵀΔq_p [J]
+    double factor = 0.0;  // the gate's scratch between its two passes: its own factor (no storage per call)
+    double work_j = 0.0;  // update's scratch between its passes: this interval's w_pᵀΔq_p [J]
     EnergyBooks::Booking outflow{0, 0.0};  // and its outflow's booking (0 when it offers energy back)
+    EnergyBooks::Booking inflow{0, 0.0};   // the refill credited to it (account_with_refill's scratch)
     EnergyBooks books;
     TankPort config;
   };
   static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
-  // Inline: three times per tick; the message is built out of line.
-  void require_dofs(std::size_t size, const char* what) const {
-    if (size != dofs_) [[unlikely]] refuse_dofs(size, what);
-  }
-  [[noreturn, gnu::cold]] void refuse_dofs(std::size_t size, const char* what) const;
-  // Sets every port's own factor (σ and its port limit) in Port::factor and returns the total limit's share
-  // (1 without one): a port's final factor is Port::factor · share. Checks w and q̇.
+  // Sets every port's own factor (σ and its port limit) in Port::factor and its total limit's share in
+  // total_share (1 without one): a port's final factor is Port::factor · total_share. Checks w and q̇.
   // Inline into gate() and gate_factors(): one call fewer on every tick.
-  [[gnu::always_inline]] inline double compute_factors(std::span<const double> w,
-                                                     std::span<const double> qdot) const;
+  [[gnu::always_inline]] inline TickStatus compute_factors(std::span<const double> w,
+                                                           std::span<const double> qdot,
+                                                           double& total_share) noexcept;
+  // Both updates: port_work(port) is the port's w_pᵀΔq_p; inputs names the vectors for a fault's cause.
+  template <class PortWork>
+  TankUpdate account(PortWork port_work, std::initializer_list<detail::TickInput> inputs) noexcept;
+  // account()'s end when some port offered energy back (offered_j > 0 [J]): the shared refill rule (header).
+  TankUpdate account_with_refill(const EnergyBooks::Booking& drawn, double offered_j) noexcept;
+  // A fault: zeroes `out` (every entry), latches (if still open); fault_latched if it already was.
+  [[gnu::cold, gnu::noinline]] TickStatus refuse(TickStatus fault, std::span<double> out) noexcept;
+  [[gnu::cold, gnu::noinline]] TankUpdate refuse_update(TickStatus fault) noexcept;  // books nothing
   // A port's entries of a whole vector, whose size was checked once: no check per slice.
   template <class T>
-  static std::span<T> slice(std::span<T> whole, const Port& port) {
+  static std::span<T> slice(std::span<T> whole, const Port& port) noexcept {
     return {whole.data() + port.first, port.dofs};
   }
 
   TankConfig config_;
-  LevelGate level_gate_;
+  detail::LevelGate level_gate_;
   double total_limit_w_ = kNoLimit;  // config_.power_limit_w, unless one port applies it as its own
   bool limited_ = false;             // any power limit, the total's or a port's: gate() needs q̇
   std::vector<Port> ports_;
@@ -123,6 +154,7 @@ class MultiPortTank {
   EnergyBooks books_;
   double level_j_;
   double band_offset_j_;  // what a smooth band's profile reads (energy_tank.hpp: band level)
+  detail::FaultLatch latch_;
 };
 
 }  // namespace etank::tank

@@ -32,7 +32,7 @@ EpisodeOutcome run_expert(std::uint64_t seed, bool gate, double initial_energy_j
   stack::EnvConfig config;
   config.name = "door";
   config.tank.initial_energy_j = initial_energy_j;
-  config.tank_mode = gate ? tank::TankMode::inference : tank::TankMode::off;
+  config.tank_mode = gate ? core::TankMode::inference : core::TankMode::off;
   config.max_episode_steps = max_steps;
   if (field_amplitude_n > 0.0) {
     wrappers::PeriodicForce force;

@@ -74,7 +74,7 @@ TEST(ConfigTest, OverridesApplyWithYamlValues) {
       kPendulum, {"sac.batch_size=64", "sac.hidden_layers=[32, 16]", "tank.mode=extended_termination", "run.seed=7"});
   EXPECT_EQ(c.sac.batch_size, 64);
   EXPECT_EQ(c.sac.hidden_layers, (std::vector<int>{32, 16}));
-  EXPECT_EQ(c.tank.mode, tank::TankMode::extended_termination);
+  EXPECT_EQ(c.tank.mode, core::TankMode::extended_termination);
   EXPECT_EQ(c.run.seed, 7u);
 }
 

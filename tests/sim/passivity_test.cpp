@@ -47,7 +47,7 @@ EpisodeEnergy run_episode(core::Env& env, core::Policy& policy, std::uint64_t se
   return result;
 }
 
-stack::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
+stack::EnvConfig config_for(const char* model, core::TankMode mode, double e0) {
   stack::EnvConfig config = testing_support::pendulum_config(mode, e0);
   config.model_file = model;
   config.force_field = wrappers::parse_force_field("rod:0,2,-1.5@50");
@@ -58,7 +58,7 @@ stack::EnvConfig config_for(const char* model, tank::TankMode mode, double e0) {
 class PassivityWithTank : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PassivityWithTank, RandomAndPumpingPoliciesKeepTheResidualBelowTolerance) {
-  auto env = stack::make_env(config_for(GetParam(), tank::TankMode::inference, 2.0));
+  auto env = stack::make_env(config_for(GetParam(), core::TankMode::inference, 2.0));
   auto random = experiments::make_policy("random", env->spec(), 9);
   testing_support::EnergyPumpingPolicy pumping;
   for (core::Policy* policy : {random.get(), static_cast<core::Policy*>(&pumping)}) {
@@ -77,9 +77,9 @@ INSTANTIATE_TEST_SUITE_P(Models, PassivityWithTank,
 TEST(PassivityWithoutTank, PumpingDrivesTheEnergyUpWithoutBound) {
   // Lossless model, no gate: nothing limits the energy the pumping policy injects.
   testing_support::EnergyPumpingPolicy pumping;
-  auto off = stack::make_env(config_for("pendulum_lossless.xml", tank::TankMode::off, 2.0));
+  auto off = stack::make_env(config_for("pendulum_lossless.xml", core::TankMode::off, 2.0));
   const EpisodeEnergy free = run_episode(*off, pumping, 0);
-  auto on = stack::make_env(config_for("pendulum_lossless.xml", tank::TankMode::inference, 2.0));
+  auto on = stack::make_env(config_for("pendulum_lossless.xml", core::TankMode::inference, 2.0));
   const EpisodeEnergy gated = run_episode(*on, pumping, 0);
 
   const double bound_j = gated.initial_mech_energy_j + 2.0 + std::abs(gated.port_work_j);
@@ -108,7 +108,7 @@ TEST(PassivityLargeBudget, TheResidualAtE0OneTrillionIsAsSmallAsAtE0Two) {
   double largest_j[2];
   int i = 0;
   for (double e0 : {2.0, 1e12}) {
-    auto env = stack::make_env(config_for("pendulum.xml", tank::TankMode::off, e0));
+    auto env = stack::make_env(config_for("pendulum.xml", core::TankMode::off, e0));
     const EpisodeEnergy e = run_episode(*env, pumping, 0);
     EXPECT_EQ(e.violations, 0) << "e0 = " << e0 << ": max residual " << e.max_residual_j;
     largest_j[i++] = e.max_residual_j;
@@ -130,7 +130,7 @@ TEST(PassivityTankVariants, BandsAndPowerLimitKeepTheResidualBelowToleranceAndFa
                            Variant{"cosine band", 1.0, tank::GateProfile::cosine, std::nullopt},
                            Variant{"power limit", 0.0, tank::GateProfile::cosine, 2.0},
                            Variant{"cosine band + power limit", 1.0, tank::GateProfile::cosine, 2.0}}) {
-    stack::EnvConfig config = config_for("pendulum.xml", tank::TankMode::inference, 2.0);
+    stack::EnvConfig config = config_for("pendulum.xml", core::TankMode::inference, 2.0);
     config.tank.smooth_band_j = v.band_j;
     config.tank.smooth_profile = v.profile;
     config.tank.power_limit_w = v.power_limit_w;

@@ -85,7 +85,7 @@ TEST(Pendulum, ResetDrawsTheInitialAngleFromThePapersDistribution) {
 }
 
 TEST(Pendulum, ResetRestoresTheTankToE0) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 0.5));
+  auto env = stack::make_env(pendulum_config(core::TankMode::inference, 0.5));
   for (int episode = 0; episode < 3; ++episode) {
     const core::ResetResult reset = env->reset(episode);
     EXPECT_EQ(reset.info.tank_level_j, 0.5);

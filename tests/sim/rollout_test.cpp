@@ -24,7 +24,7 @@ struct Files {
 };
 
 Files rollout_files(const char* policy_spec, std::uint64_t seed,
-                    tank::TankMode mode = tank::TankMode::inference) {
+                    core::TankMode mode = core::TankMode::inference) {
   auto env = stack::make_env(pendulum_config(mode, 1.0));
   auto policy = experiments::make_policy(policy_spec, env->spec(), seed);
   std::ostringstream steps;
@@ -49,7 +49,7 @@ TEST(Rollout, SameSeedGivesIdenticalFiles) {
 }
 
 TEST(Rollout, EpisodeRecordsMatchTheSteps) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_termination, 0.5));
+  auto env = stack::make_env(pendulum_config(core::TankMode::extended_termination, 0.5));
   auto policy = experiments::make_policy("constant:1", env->spec(), 0);
   experiments::RolloutOptions options;
   options.episodes = 2;
@@ -82,7 +82,7 @@ TEST(Rollout, EpisodeRecordsMatchTheSteps) {
 }
 
 TEST(Rollout, UndepletedEpisodesReportMinusOneAsDepletionStep) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 100.0));
+  auto env = stack::make_env(pendulum_config(core::TankMode::inference, 100.0));
   auto policy = experiments::make_policy("zero", env->spec(), 0);
   experiments::RolloutOptions options;
   const experiments::RolloutResult result = experiments::run_rollout(*env, *policy, options);
@@ -108,7 +108,7 @@ class NanAfter final : public core::Policy {
 };
 
 TEST(Rollout, NonFiniteActionIsAUserErrorNamingEpisodeAndStep) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::off, 1.0));
+  auto env = stack::make_env(pendulum_config(core::TankMode::off, 1.0));
   NanAfter policy(7);
   experiments::RolloutOptions options;
   options.policy_name = "nan-test";

@@ -16,7 +16,7 @@ namespace {
 
 TEST(StepAllocation, ResetAndStepAllocateNothing) {
   stack::EnvConfig config;
-  config.tank_mode = tank::TankMode::extended_state;
+  config.tank_mode = core::TankMode::extended_state;
   config.tank.initial_energy_j = 0.5;  // depletes on the way: both gate paths are exercised
   config.force_field = wrappers::parse_force_field("rod:0,1,-1@10");
   auto env = stack::make_env(config);
@@ -37,7 +37,7 @@ TEST(StepAllocation, ResetAndStepAllocateNothing) {
 TEST(StepAllocation, ADoorStepWithTankPortsAllocatesNothing) {
   stack::EnvConfig config;
   config.name = "door";
-  config.tank_mode = tank::TankMode::inference;
+  config.tank_mode = core::TankMode::inference;
   config.tank.initial_energy_j = 3.0;
   config.tank.smooth_band_j = 2.0;
   config.tank_ports = {{"arm", 7, 5.0}, {"gripper", 2, 1.0}};

@@ -16,7 +16,7 @@ namespace {
 using testing_support::pendulum_config;
 
 TEST(TankModes, TimeLimitTruncatesAfter500StepsWithoutTerminating) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::off, 1.0));
+  auto env = stack::make_env(pendulum_config(core::TankMode::off, 1.0));
   env->reset(0);
   const double action[1] = {0.0};
   for (int k = 1; k <= 500; ++k) {
@@ -27,7 +27,7 @@ TEST(TankModes, TimeLimitTruncatesAfter500StepsWithoutTerminating) {
 }
 
 TEST(TankModes, DepletionUnderExtendedTerminationTerminates) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_termination, 0.2));
+  auto env = stack::make_env(pendulum_config(core::TankMode::extended_termination, 0.2));
   env->reset(0);
   const double action[1] = {1.0};
   core::StepResult step;
@@ -44,7 +44,7 @@ TEST(TankModes, DepletionUnderExtendedTerminationTerminates) {
 }
 
 TEST(TankModes, InferenceModeGatesButDoesNotTerminate) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::inference, 0.2));
+  auto env = stack::make_env(pendulum_config(core::TankMode::inference, 0.2));
   env->reset(0);
   const double action[1] = {1.0};
   core::StepResult step;
@@ -62,7 +62,7 @@ TEST(TankModes, InferenceModeGatesButDoesNotTerminate) {
 }
 
 TEST(TankModes, ExtendedStateAppendsTheNormalisedTankLevel) {
-  auto env = stack::make_env(pendulum_config(tank::TankMode::extended_state, 0.5));
+  auto env = stack::make_env(pendulum_config(core::TankMode::extended_state, 0.5));
   ASSERT_EQ(env->spec().observation_size, 4u);
   const core::ResetResult reset = env->reset(0);
   ASSERT_EQ(reset.observation.size(), 4u);
@@ -113,7 +113,7 @@ TEST(TankModes, ExtendedTerminationRefusesNegativeRewardsCitingThePaper) {
 }
 
 TEST(Registry, UnknownEnvironmentListsTheKnownOnes) {
-  stack::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
+  stack::EnvConfig config = pendulum_config(core::TankMode::off, 1.0);
   config.name = "cartpole";
   try {
     stack::make_env(config);
@@ -127,17 +127,17 @@ TEST(Registry, UnknownEnvironmentListsTheKnownOnes) {
 
 TEST(Registry, TankModesParseAndUnknownModeIsRefusedListingTheModes) {
   for (const char* name : {"off", "inference", "extended_termination", "extended_state"}) {
-    EXPECT_EQ(tank::to_string(tank::parse_tank_mode(name)), name);
+    EXPECT_EQ(core::to_string(core::parse_tank_mode(name)), name);
   }
-  EXPECT_THROW(tank::parse_tank_mode("on"), std::invalid_argument);
-  EXPECT_FALSE(tank::gates_torque(tank::TankMode::off));
-  EXPECT_TRUE(tank::gates_torque(tank::TankMode::extended_state));
+  EXPECT_THROW(core::parse_tank_mode("on"), std::invalid_argument);
+  EXPECT_FALSE(core::gates_torque(core::TankMode::off));
+  EXPECT_TRUE(core::gates_torque(core::TankMode::extended_state));
 }
 
 TEST(Registry, BadTankConfigAndUnknownForceBodyAreUserErrors) {
-  stack::EnvConfig config = pendulum_config(tank::TankMode::inference, -1.0);
+  stack::EnvConfig config = pendulum_config(core::TankMode::inference, -1.0);
   EXPECT_THROW(stack::make_env(config), UserError);
-  config = pendulum_config(tank::TankMode::inference, 1.0);
+  config = pendulum_config(core::TankMode::inference, 1.0);
   config.force_field = wrappers::parse_force_field("handle:0,0,1");
   EXPECT_THROW(stack::make_env(config), UserError);
 }
@@ -160,7 +160,7 @@ TEST(ForceField, MalformedSpecificationsAreUserErrors) {
 }
 
 TEST(ForceField, SwitchesOnAtTheGivenStepAndInjectsWork) {
-  stack::EnvConfig config = pendulum_config(tank::TankMode::off, 1.0);
+  stack::EnvConfig config = pendulum_config(core::TankMode::off, 1.0);
   config.force_field = wrappers::parse_force_field("rod:0,5,0@10");
   auto env = stack::make_env(config);
   env->reset(0);

@@ -54,7 +54,7 @@ TEST(TankPortsInEnvironments, AOnePortPendulumRunsBitForBitAsThePlainTank) {
     SCOPED_TRACE(variant.name);
     stack::EnvConfig plain_config;
     plain_config.name = "pendulum";
-    plain_config.tank_mode = tank::TankMode::inference;
+    plain_config.tank_mode = core::TankMode::inference;
     plain_config.tank = variant.tank;
     stack::EnvConfig port_config = plain_config;
     port_config.tank_ports = {{"hinge", 1, std::nullopt}};
@@ -97,7 +97,7 @@ TEST(TankPortsInEnvironments, AOnePortPendulumRunsBitForBitAsThePlainTank) {
   }
 }
 
-stack::EnvConfig door_config(tank::TankMode mode, std::vector<tank::TankPort> ports) {
+stack::EnvConfig door_config(core::TankMode mode, std::vector<tank::TankPort> ports) {
   stack::EnvConfig config;
   config.name = "door";
   config.tank_mode = mode;
@@ -109,7 +109,7 @@ stack::EnvConfig door_config(tank::TankMode mode, std::vector<tank::TankPort> po
 
 // The scripted expert opens the door: the arm works hard, the fingers hold against their limits.
 TEST(TankPortsInEnvironments, TheDoorsArmAndGripperBooksAddUpExactlyToTheTanksAtEveryStep) {
-  auto env = stack::make_env(door_config(tank::TankMode::off, {{"arm", 7, std::nullopt}, {"gripper", 2, std::nullopt}}));
+  auto env = stack::make_env(door_config(core::TankMode::off, {{"arm", 7, std::nullopt}, {"gripper", 2, std::nullopt}}));
   ASSERT_EQ(env->spec().tank_port_names, (std::vector<std::string>{"arm", "gripper"}));
   const tank::ConfiguredTank& tank = task_of(*env).energy_tank();
   ASSERT_EQ(tank.port_count(), 2u);
@@ -137,8 +137,8 @@ TEST(TankPortsInEnvironments, TheDoorsArmAndGripperBooksAddUpExactlyToTheTanksAt
 // Without the gate the physics is the same; each port pays its own positive work, so the ported tank spends
 // at least what one tank over all nine joints does (a port absorbing energy does not pay for another's work).
 TEST(TankPortsInEnvironments, WithoutTheGateTheDoorMovesTheSameAndItsPortsSpendAtLeastThePlainTank) {
-  auto plain = stack::make_env(door_config(tank::TankMode::off, {}));
-  auto ported = stack::make_env(door_config(tank::TankMode::off, {{"arm", 7, std::nullopt}, {"gripper", 2, 5.0}}));
+  auto plain = stack::make_env(door_config(core::TankMode::off, {}));
+  auto ported = stack::make_env(door_config(core::TankMode::off, {{"arm", 7, std::nullopt}, {"gripper", 2, 5.0}}));
   auto policy = experiments::make_policy("scripted:door", plain->spec(), 0);
   std::vector<double> action(plain->spec().action_size);
   std::span<const double> observation = plain->reset(4).observation;
@@ -155,7 +155,7 @@ TEST(TankPortsInEnvironments, WithoutTheGateTheDoorMovesTheSameAndItsPortsSpendA
 }
 
 std::string error_of(std::vector<tank::TankPort> ports, const char* env_name = "door") {
-  stack::EnvConfig config = door_config(tank::TankMode::inference, std::move(ports));
+  stack::EnvConfig config = door_config(core::TankMode::inference, std::move(ports));
   config.name = env_name;
   try {
     stack::make_env(config);

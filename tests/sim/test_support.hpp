@@ -9,7 +9,7 @@
 
 namespace etank::testing_support {
 
-inline stack::EnvConfig pendulum_config(tank::TankMode mode, double initial_energy_j) {
+inline stack::EnvConfig pendulum_config(core::TankMode mode, double initial_energy_j) {
   stack::EnvConfig config;
   config.name = "pendulum";
   config.tank_mode = mode;

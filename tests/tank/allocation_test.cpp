@@ -1,6 +1,8 @@
 // The per-step tank calls must not allocate: a real-time torque loop cannot afford the heap.
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include "../support/allocation_counter.hpp"
 
 #include <vector>
@@ -22,9 +24,9 @@ TEST(TankAllocation, GateUpdateAndMonitorAllocateNothing) {
   std::vector<double> w_bar(7);
   const long before = testing_support::allocations_so_far();
   for (int k = 0; k < 1000; ++k) {  // crosses depletion on the way
-    tank.gate(w, w_bar);
-    tank.update(w_bar, q0, q1);
-    tank.update_with_displacement(w_bar, dq);
+    passed(tank.gate(w, w_bar));
+    energy_of(tank.update(w_bar, q0, q1));
+    energy_of(tank.update_with_displacement(w_bar, dq));
     monitor.record(1.0, 0.5, 0.0);
     (void)tank.level();
     (void)tank.spent();
@@ -49,9 +51,9 @@ TEST(TankAllocation, AConfiguredTankOfPortsGatesAndUpdatesWithoutAllocating) {
   std::vector<double> factors(7), w_bar(7);
   const long before = testing_support::allocations_so_far();
   for (int k = 0; k < 1000; ++k) {  // through the band and past depletion
-    tank.gate_factors(w, qdot, factors);
+    passed(tank.gate_factors(w, qdot, factors));
     for (int i = 0; i < 7; ++i) w_bar[i] = factors[i] * w[i];
-    tank.update_with_displacement(w_bar, dq);
+    energy_of(tank.update_with_displacement(w_bar, dq));
     (void)tank.port_spent(0);
     (void)tank.level_change_j();
   }

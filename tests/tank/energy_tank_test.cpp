@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -19,7 +21,7 @@ TankConfig config_with(double e0, double eps = 0.0, UpdateRule rule = UpdateRule
 
 double update1(EnergyTank& tank, double w, double q0, double q1) {
   const double wv[1] = {w}, a[1] = {q0}, b[1] = {q1};
-  return tank.update(wv, a, b);
+  return energy_of(tank.update(wv, a, b));
 }
 
 TEST(EnergyTank, PositivePowerDrainsTheTankUnderBothRules) {
@@ -57,9 +59,9 @@ TEST(EnergyTank, ZeroDisplacementCostsNothing) {
 TEST(EnergyTank, MultiDofWorkIsTheSumOverJoints) {
   EnergyTank tank(config_with(100.0));
   const std::vector<double> w{1.0, -2.0, 3.0}, q0{0.0, 0.0, 0.0}, q1{1.0, 1.0, 1.0};
-  EXPECT_DOUBLE_EQ(tank.update(w, q0, q1), 2.0);  // 1 − 2 + 3: joints may trade energy inside one step
+  EXPECT_DOUBLE_EQ(energy_of(tank.update(w, q0, q1)), 2.0);  // 1 − 2 + 3: joints may trade energy inside one step
   const std::vector<double> dq{1.0, 1.0, 1.0};
-  EXPECT_DOUBLE_EQ(tank.update_with_displacement(w, dq), 2.0);
+  EXPECT_DOUBLE_EQ(energy_of(tank.update_with_displacement(w, dq)), 2.0);
   EXPECT_DOUBLE_EQ(tank.spent(), 4.0);
 }
 
@@ -70,7 +72,7 @@ TEST(EnergyTank, LevelExactlyAtThresholdCountsAsDepleted) {
   EXPECT_TRUE(tank.depleted());
   const double w[2] = {3.0, -4.0};
   double w_bar[2] = {9.0, 9.0};
-  EXPECT_FALSE(tank.gate(w, w_bar));
+  EXPECT_FALSE(passed(tank.gate(w, w_bar)));
   EXPECT_EQ(w_bar[0], 0.0);
   EXPECT_EQ(w_bar[1], 0.0);
 }
@@ -80,7 +82,7 @@ TEST(EnergyTank, GatePassesTorqueWhileAboveThreshold) {
   update1(tank, 1.0, 0.0, 0.7);  // level 0.3 > ε
   const double w[2] = {3.0, -4.0};
   double w_bar[2] = {0.0, 0.0};
-  EXPECT_TRUE(tank.gate(w, w_bar));
+  EXPECT_TRUE(passed(tank.gate(w, w_bar)));
   EXPECT_EQ(w_bar[0], 3.0);
   EXPECT_EQ(w_bar[1], -4.0);
 }
@@ -91,10 +93,10 @@ TEST(EnergyTank, DepletionThenGateGivesZerosAndNoFurtherSpending) {
   double w_bar[1];
   double q = 0.0;
   for (int k = 0; k < 10; ++k) {
-    tank.gate(w, w_bar);
+    passed(tank.gate(w, w_bar));
     const double q_next = q + 0.2;
     const double a[1] = {q}, b[1] = {q_next};
-    tank.update(w_bar, a, b);
+    energy_of(tank.update(w_bar, a, b));
     q = q_next;
   }
   EXPECT_TRUE(tank.depleted());
@@ -108,7 +110,7 @@ TEST(EnergyTank, DepletionThenGateGivesZerosAndNoFurtherSpending) {
 TEST(EnergyTank, GateMayWriteInPlace) {
   EnergyTank tank(config_with(1.0));
   double w[2] = {1.5, 2.5};
-  EXPECT_TRUE(tank.gate(w, w));
+  EXPECT_TRUE(passed(tank.gate(w, w)));
   EXPECT_EQ(w[1], 2.5);
 }
 
@@ -178,22 +180,31 @@ TEST(TankConfig, UpdateRuleParsing) {
   EXPECT_THROW(parse_update_rule("refill"), std::invalid_argument);
 }
 
-TEST(EnergyTank, DimensionMismatchAndNonFiniteInputsThrow) {
+// Each bad input is refused with the status naming it, books nothing, and latches (reset between cases).
+TEST(EnergyTank, DimensionMismatchAndNonFiniteInputsAreFaultsThatBookNothing) {
   EnergyTank tank(config_with(1.0));
   const std::vector<double> w2{1.0, 2.0}, q1{0.0}, q2{0.0, 0.0};
   std::vector<double> out1(1);
-  EXPECT_THROW(tank.update(w2, q1, q2), std::invalid_argument);
-  EXPECT_THROW(tank.update(w2, q2, q1), std::invalid_argument);
-  EXPECT_THROW(tank.update_with_displacement(w2, q1), std::invalid_argument);
-  EXPECT_THROW(tank.gate(w2, out1), std::invalid_argument);
   const std::vector<double> bad{std::numeric_limits<double>::quiet_NaN(), 0.0};
   const std::vector<double> inf{0.0, std::numeric_limits<double>::infinity()};
   std::vector<double> out2(2);
-  EXPECT_THROW(tank.gate(bad, out2), std::invalid_argument);
-  EXPECT_THROW(tank.update(bad, q2, q2), std::invalid_argument);
-  EXPECT_THROW(tank.update(w2, inf, q2), std::invalid_argument);
-  EXPECT_THROW(tank.update(w2, q2, inf), std::invalid_argument);
-  EXPECT_DOUBLE_EQ(tank.level(), 1.0) << "a rejected update must not change the tank";
+  const auto expect_fault = [&tank](TickStatus status, TickStatus expected) {
+    EXPECT_EQ(status, expected);
+    EXPECT_EQ(tank.fault(), expected);
+    EXPECT_DOUBLE_EQ(tank.level(), 1.0) << "a rejected update must not change the tank";
+    EXPECT_EQ(tank.spent(), 0.0);
+    tank.reset();
+  };
+  expect_fault(tank.update(w2, q1, q2).status, TickStatus::fault_size_mismatch);
+  expect_fault(tank.update(w2, q2, q1).status, TickStatus::fault_size_mismatch);
+  expect_fault(tank.update_with_displacement(w2, q1).status, TickStatus::fault_size_mismatch);
+  expect_fault(tank.gate(w2, out1), TickStatus::fault_size_mismatch);
+  expect_fault(tank.gate(bad, out2), TickStatus::fault_nonfinite_torque);
+  expect_fault(tank.update(bad, q2, q2).status, TickStatus::fault_nonfinite_torque);
+  expect_fault(tank.update(w2, inf, q2).status, TickStatus::fault_nonfinite_position);
+  expect_fault(tank.update(w2, q2, inf).status, TickStatus::fault_nonfinite_position);
+  expect_fault(tank.update_with_displacement(w2, inf).status, TickStatus::fault_nonfinite_displacement);
+  EXPECT_EQ(tank.fault_count(), 9u) << "reset() clears the latch, not the count";
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // Δe = wᵀ(q_{k+1} − q_k) is the exact actuator work ∫ wᵀ q̇ dt, for any interval length T.
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -38,7 +40,7 @@ TEST(EnergySampling, DeltaEEqualsIntegratedWorkForAnyIntervalLength) {
     for (int k = 0; k < 5; ++k) {
       const double t0 = 0.3 + k * interval_s, t1 = t0 + interval_s;
       const std::vector<double> q0{q_of(0, t0), q_of(1, t0)}, q1{q_of(0, t1), q_of(1, t1)};
-      const double delta_e = tank.update(w, q0, q1);
+      const double delta_e = energy_of(tank.update(w, q0, q1));
       const double reference = integrated_work(w, t0, t1);
       EXPECT_NEAR(delta_e, reference, 1e-9) << "T = " << interval_s << " s, interval " << k;
       accounted += delta_e;

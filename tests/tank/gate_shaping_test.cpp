@@ -1,4 +1,4 @@
-// The tick's small helpers in tank/gate_shaping.hpp: the books' summation order, the torque scaling, the
+// The tick's small helpers in tank/detail/tick_arithmetic.hpp: the books' summation order, the torque scaling, the
 // finiteness check. Every tank's exactness rests on the first (one interval books the same quanta whichever
 // call accounts it, one port is an EnergyTank bit for bit), and the b = 0 gate's equality with the hard
 // gate on the second.
@@ -12,12 +12,18 @@
 #include <span>
 #include <vector>
 
+#include "tank/detail/tick_arithmetic.hpp"
 #include "tank/gate_shaping.hpp"
 
 namespace etank::tank {
 namespace {
 
-// The order gate_shaping.hpp states, written out the plain way: s_k = Σ_{i ≡ k (mod 4)} term(i) in index
+using detail::all_finite;
+using detail::dot_interleaved;
+using detail::scale_torque;
+using detail::sum_interleaved;
+
+// The order detail/tick_arithmetic.hpp states, written out the plain way: s_k = Σ_{i ≡ k (mod 4)} term(i) in index
 // order, each from its first term, then (s₀ + s₁) + (s₂ + s₃); below four terms the index-order sum.
 double stated_order_sum(const std::vector<double>& terms) {
   const std::size_t n = terms.size();

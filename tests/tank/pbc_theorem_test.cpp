@@ -4,6 +4,8 @@
 // force. The plant is integrated finely (RK4, 2000 substeps per interval) together with the port work ∫Fẋ.
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include <array>
 #include <algorithm>
 #include <cmath>
@@ -75,12 +77,12 @@ TEST(SampledPbcTheorem, WithTheTankEveryResidualIsWithinIntegratorAccuracy) {
   for (int k = 0; k < 2000; ++k) {
     const double w[1] = {destabilising_controller(plant)};
     double w_bar[1];
-    tank.gate(w, w_bar);
+    passed(tank.gate(w, w_bar));
     const double storage_before = plant.energy() + tank.level();
     const double q0[1] = {plant.x};
     const double port_work = advance(plant, w_bar[0]);
     const double q1[1] = {plant.x};
-    tank.update(w_bar, q0, q1);
+    energy_of(tank.update(w_bar, q0, q1));
     monitor.record(storage_before, plant.energy() + tank.level(), port_work);
   }
   EXPECT_TRUE(tank.depleted()) << "the controller must have tried to exceed its budget";
@@ -154,13 +156,13 @@ VariantRun run_variant(const TankConfig& config, int intervals) {
     const double w[1] = {destabilising_controller(plant)};
     const double qdot[1] = {plant.v};
     double w_bar[1];
-    tank.gate(w, qdot, w_bar);
+    passed(tank.gate(w, qdot, w_bar));
     const double storage_before = plant.energy() + tank.level_change_j();
     const double q0[1] = {plant.x};
     double max_acceleration = 0.0;
     const double port_work = advance(plant, w_bar[0], &max_acceleration);
     const double q1[1] = {plant.x};
-    const double outflow = tank.update(w_bar, q0, q1);
+    const double outflow = energy_of(tank.update(w_bar, q0, q1));
     monitor.record(storage_before, plant.energy() + tank.level_change_j(), port_work);
     if (config.power_limit_w) {
       const double bound =
@@ -208,11 +210,11 @@ TEST(SampledPbcTheorem, ThePowerLimitBoundIsTightEnoughToMatter) {
   for (int k = 0; k < 800; ++k) {
     const double w[1] = {destabilising_controller(plant)}, qdot[1] = {plant.v};
     double w_bar[1];
-    tank.gate(w, qdot, w_bar);
+    passed(tank.gate(w, qdot, w_bar));
     const double q0[1] = {plant.x};
     advance(plant, w_bar[0]);
     const double q1[1] = {plant.x};
-    largest_ratio = std::max(largest_ratio, tank.update(w_bar, q0, q1) / (0.5 * kInterval));
+    largest_ratio = std::max(largest_ratio, energy_of(tank.update(w_bar, q0, q1)) / (0.5 * kInterval));
   }
   EXPECT_GT(largest_ratio, 1.0) << "the limit is active and the velocity-held prediction is not exact";
   EXPECT_LT(largest_ratio, 1.2) << "but it is off by a second-order term only";
@@ -230,12 +232,12 @@ TEST(SampledPbcTheorem, TwoPortsSharingOneTankKeepTheCombinedStorageWithinIntegr
     const double w[2] = {destabilising_controller(left), destabilising_controller(right)};
     const double qdot[2] = {left.v, right.v};
     double w_bar[2];
-    tank.gate(w, qdot, w_bar);
+    passed(tank.gate(w, qdot, w_bar));
     const double storage_before = left.energy() + right.energy() + tank.level_change_j();
     const double q0[2] = {left.x, right.x};
     const double port_work = advance(left, w_bar[0]) + advance(right, w_bar[1]);
     const double dq[2] = {left.x - q0[0], right.x - q0[1]};
-    tank.update_with_displacement(w_bar, dq);
+    energy_of(tank.update_with_displacement(w_bar, dq));
     monitor.record(storage_before, left.energy() + right.energy() + tank.level_change_j(), port_work);
   }
   EXPECT_EQ(monitor.violations(), 0u) << "largest residual " << monitor.max_residual_j() << " J";

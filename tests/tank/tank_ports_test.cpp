@@ -2,6 +2,8 @@
 // tank/configured_tank.hpp).
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,7 +67,7 @@ TEST(ConfiguredTank, WithoutPortsItIsThePlainTankWithNoPortBooks) {
   EXPECT_EQ(tank.port_count(), 0u);
   EXPECT_FALSE(tank.has_power_limit());
   const double w[2] = {1.0, 2.0}, dq[2] = {0.5, 0.25};
-  EXPECT_EQ(tank.update_with_displacement(w, dq), 1.0);
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, dq)), 1.0);
   EXPECT_EQ(tank.level(), 4.0);
   EXPECT_EQ(tank.spent(), 1.0);
   tank.reset();
@@ -80,7 +82,7 @@ TEST(ConfiguredTank, WithPortsEachPortKeepsItsBooksAndTheyAddUpToTheTanksExactly
   ASSERT_EQ(tank.port_count(), 2u);
   EXPECT_EQ(tank.port(1).name, "gripper");
   const double w[3] = {1.0, 3.0, 0.1}, dq[3] = {0.1, 0.2, 0.3};  // arm 0.7 J, gripper 0.03 J
-  tank.update_with_displacement(w, dq);
+  energy_of(tank.update_with_displacement(w, dq));
   EXPECT_EQ(tank.port_books(0).spent_quanta() + tank.port_books(1).spent_quanta(), tank.books().spent_quanta());
   EXPECT_GT(tank.port_spent(0), tank.port_spent(1));
   EXPECT_EQ(tank.level_change_j(), -tank.spent());
@@ -98,20 +100,24 @@ TEST(ConfiguredTank, TheLevelGateScalesAnyVectorAndAPortLimitNeedsTheVelocity) {
   ConfiguredTank shared_gate(config, {{"arm", 2, std::nullopt}, {"gripper", 1, std::nullopt}});
   const double controls[5] = {2.0, -4.0, 6.0, 8.0, 1.0};  // 5 actuator controls for 3 joints: σ applies to all
   double gated[5];
-  EXPECT_TRUE(shared_gate.gate(controls, gated));
+  EXPECT_TRUE(passed(shared_gate.gate(controls, gated)));
   for (int i = 0; i < 5; ++i) EXPECT_EQ(gated[i], 0.5 * controls[i]);
 
   ConfiguredTank limited(config, {{"arm", 2, 1.0}, {"gripper", 1, std::nullopt}});
   EXPECT_TRUE(limited.has_power_limit());
-  EXPECT_THROW(limited.gate(controls, gated), std::logic_error);
+  EXPECT_EQ(limited.gate(controls, gated), TickStatus::fault_velocity_required);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(gated[i], 0.0) << "fails closed";
+  limited.reset();
   const double w[3] = {2.0, 2.0, 2.0}, qdot[3] = {1.0, 1.0, 1.0};  // arm 4 W ungated, 2 W at σ: limited to 1 W
   double factors[3];
-  EXPECT_TRUE(limited.gate_factors(w, qdot, factors));
+  EXPECT_TRUE(passed(limited.gate_factors(w, qdot, factors)));
   EXPECT_EQ(factors[0], 1.0 / 4.0);
   EXPECT_EQ(factors[1], 1.0 / 4.0);
   EXPECT_EQ(factors[2], 0.5) << "the gripper has no limit of its own: σ alone";
   double too_few[2];
-  EXPECT_THROW(limited.gate_factors(w, qdot, too_few), std::invalid_argument);
+  EXPECT_EQ(limited.gate_factors(w, qdot, too_few), TickStatus::fault_size_mismatch);
+  EXPECT_EQ(too_few[0], 0.0);
+  EXPECT_EQ(too_few[1], 0.0);
 }
 
 TEST(ConfiguredTank, OnePortAppliesTheTotalLimitAsItsOwnLikeThePlainTank) {
@@ -125,9 +131,9 @@ TEST(ConfiguredTank, OnePortAppliesTheTotalLimitAsItsOwnLikeThePlainTank) {
   ConfiguredTank both_limits(config, {{"all", 3, 7.0}});  // the tighter (3 W) applies
   const double w[3] = {3.1, -0.7, 2.9}, qdot[3] = {1.3, 0.1, 0.9};
   double a[3], b[3], c[3];
-  plain.gate_factors(w, qdot, a);
-  one_port.gate_factors(w, qdot, b);
-  both_limits.gate_factors(w, qdot, c);
+  passed(plain.gate_factors(w, qdot, a));
+  passed(one_port.gate_factors(w, qdot, b));
+  passed(both_limits.gate_factors(w, qdot, c));
   EXPECT_LT(a[0], plain.gate_factor()) << "the case must bind the limit";
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(a[i], b[i]);

@@ -1,5 +1,7 @@
 // Properties of the no_refill tank over random torques and trajectories (rapidcheck).
 #include <gtest/gtest.h>
+
+#include "tick_checked.hpp"
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
@@ -45,8 +47,8 @@ RC_GTEST_PROP(TankProperties, NoRefillLevelNeverRisesSpentNeverFallsAndTheyAddUp
   for (const auto& step : steps) {
     const double level_before = tank.level();
     const double spent_before = tank.spent();
-    tank.gate(step.torque_nm, gated);
-    tank.update_with_displacement(gated, step.displacement_rad);
+    passed(tank.gate(step.torque_nm, gated));
+    energy_of(tank.update_with_displacement(gated, step.displacement_rad));
     RC_ASSERT(tank.level() <= level_before);
     RC_ASSERT(tank.spent() >= spent_before);
     RC_ASSERT(std::abs(tank.level() + tank.spent() - e0) <= 1e-9 * (1.0 + tank.spent()));
@@ -64,12 +66,12 @@ RC_GTEST_PROP(TankProperties, AfterDepletionEveryGatedTorqueIsZero, ()) {
   std::vector<double> gated(dofs);
   bool was_depleted = false;
   for (const auto& step : steps) {
-    const bool open = tank.gate(step.torque_nm, gated);
+    const bool open = passed(tank.gate(step.torque_nm, gated));
     if (was_depleted) {
       RC_ASSERT(!open);
       for (double w : gated) RC_ASSERT(w == 0.0);
     }
-    tank.update_with_displacement(gated, step.displacement_rad);
+    energy_of(tank.update_with_displacement(gated, step.displacement_rad));
     was_depleted = was_depleted || tank.depleted();
   }
 }
@@ -83,7 +85,7 @@ RC_GTEST_PROP(TankProperties, ExactRuleKeepsTheBookBalancedAndRespectsMaxEnergy,
   config.max_energy_j = 12.0;
   EnergyTank tank(config);
   for (const auto& step : steps) {
-    tank.update_with_displacement(step.torque_nm, step.displacement_rad);
+    energy_of(tank.update_with_displacement(step.torque_nm, step.displacement_rad));
     RC_ASSERT(tank.level() <= 12.0 + 1e-12);
     RC_ASSERT(std::abs(tank.level() - (10.0 - tank.spent() + tank.refilled())) <= 1e-9 * (1.0 + tank.spent()));
   }
@@ -139,13 +141,13 @@ RC_GTEST_PROP(TankVariantProperties, NoRefillBooksExactLevelFallsSpentRisesZeroA
   for (const auto& step : steps) {
     const double level_before = tank.level();
     const double spent_before = tank.spent();
-    const bool open = tank.gate(step.torque_nm, step.velocity_rad_s, gated);
+    const bool open = passed(tank.gate(step.torque_nm, step.velocity_rad_s, gated));
     if (was_depleted) {
       RC_ASSERT(!open);
       for (double w : gated) RC_ASSERT(w == 0.0);
     }
     for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
-    const double outflow = tank.update_with_displacement(gated, dq);
+    const double outflow = energy_of(tank.update_with_displacement(gated, dq));
     RC_ASSERT(tank.level() <= level_before);
     RC_ASSERT(tank.spent() >= spent_before);
     const auto& books = tank.books();
@@ -173,7 +175,7 @@ RC_GTEST_PROP(TankVariantProperties, AZeroBandIsTheHardGateBitForBit, ()) {
   EnergyTank tank(config);
   std::vector<double> gated(dofs);
   for (const auto& step : steps) {
-    const bool open = tank.gate(step.torque_nm, gated);
+    const bool open = passed(tank.gate(step.torque_nm, gated));
     // The paper's gate, written out: w̄ = w if e > ε else 0.
     const bool paper_open = tank.level() > eps;
     RC_ASSERT(open == paper_open);
@@ -181,7 +183,7 @@ RC_GTEST_PROP(TankVariantProperties, AZeroBandIsTheHardGateBitForBit, ()) {
       const double paper = paper_open ? step.torque_nm[i] : 0.0;
       RC_ASSERT(std::memcmp(&gated[i], &paper, sizeof paper) == 0);
     }
-    tank.update_with_displacement(gated, step.displacement_rad);
+    energy_of(tank.update_with_displacement(gated, step.displacement_rad));
   }
 }
 
@@ -197,7 +199,7 @@ RC_GTEST_PROP(TankVariantProperties, RefillStopAndEmaxHoldAndTheBooksStayExact, 
   for (const auto& step : steps) {
     const double level_before = tank.level();
     const double refilled_before = tank.refilled();
-    tank.update_with_displacement(step.torque_nm, step.displacement_rad);
+    energy_of(tank.update_with_displacement(step.torque_nm, step.displacement_rad));
     if (level_before >= *config.refill_stop_j) RC_ASSERT(tank.refilled() == refilled_before);
     RC_ASSERT(tank.level() <= 12.0 + 1e-12);
     const auto& books = tank.books();
@@ -230,14 +232,14 @@ RC_GTEST_PROP(TankVariantProperties, InsideABandTheFactorReadsALevelWithinItsSta
         std::max({std::fabs(previous_level), std::fabs(level), eps + band}) * 0x1p-50 + 0x1p-63;
     const double low = level_gate_factor(level - bound, eps, band, config.smooth_profile);
     const double high = level_gate_factor(level + bound, eps, band, config.smooth_profile);
-    tank.gate(step.torque_nm, gated);
+    passed(tank.gate(step.torque_nm, gated));
     const double factor = tank.gate_factor();
     RC_ASSERT(factor >= low - 1e-15);
     RC_ASSERT(factor <= high + 1e-15);
     if (level <= eps) RC_ASSERT(factor == 0.0);
     if (level >= eps + band) RC_ASSERT(factor == 1.0);
     previous_level = level;
-    tank.update_with_displacement(gated, step.displacement_rad);
+    energy_of(tank.update_with_displacement(gated, step.displacement_rad));
   }
 }
 
@@ -258,11 +260,11 @@ RC_GTEST_PROP(TankVariantProperties, OnePortTankIsAnEnergyTankBitForBit, ()) {
   MultiPortTank multi(shared, {{"all", static_cast<std::size_t>(dofs), limit}});
   std::vector<double> a(dofs), b(dofs), dq(dofs);
   for (const auto& step : steps) {
-    single.gate(step.torque_nm, step.velocity_rad_s, a);
-    multi.gate(step.torque_nm, step.velocity_rad_s, b);
+    passed(single.gate(step.torque_nm, step.velocity_rad_s, a));
+    passed(multi.gate(step.torque_nm, step.velocity_rad_s, b));
     RC_ASSERT(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
     for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
-    RC_ASSERT(single.update_with_displacement(a, dq) == multi.update_with_displacement(b, dq));
+    RC_ASSERT(energy_of(single.update_with_displacement(a, dq)) == energy_of(multi.update_with_displacement(b, dq)));
     RC_ASSERT(single.level() == multi.level());
     RC_ASSERT(single.books().spent_quanta() == multi.books().spent_quanta());
     RC_ASSERT(single.books().refilled_quanta() == multi.books().refilled_quanta());
@@ -295,15 +297,15 @@ RC_GTEST_PROP(TankVariantProperties, AConfiguredOnePortTankIsThePlainTankBitForB
   const auto steps = *velocity_trajectory(dofs);
   std::vector<double> factor_a(dofs), factor_b(dofs), a(dofs), b(dofs), dq(dofs);
   for (const auto& step : steps) {
-    plain.gate_factors(step.torque_nm, step.velocity_rad_s, factor_a);
-    one_port.gate_factors(step.torque_nm, step.velocity_rad_s, factor_b);
+    passed(plain.gate_factors(step.torque_nm, step.velocity_rad_s, factor_a));
+    passed(one_port.gate_factors(step.torque_nm, step.velocity_rad_s, factor_b));
     RC_ASSERT(std::memcmp(factor_a.data(), factor_b.data(), factor_a.size() * sizeof(double)) == 0);
     for (int i = 0; i < dofs; ++i) {
       a[i] = factor_a[i] * step.torque_nm[i];
       b[i] = factor_b[i] * step.torque_nm[i];
       dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
     }
-    RC_ASSERT(plain.update_with_displacement(a, dq) == one_port.update_with_displacement(b, dq));
+    RC_ASSERT(energy_of(plain.update_with_displacement(a, dq)) == energy_of(one_port.update_with_displacement(b, dq)));
     RC_ASSERT(plain.level() == one_port.level());
     RC_ASSERT(plain.books().spent_quanta() == one_port.books().spent_quanta());
     RC_ASSERT(plain.books().refilled_quanta() == one_port.books().refilled_quanta());
@@ -330,10 +332,10 @@ RC_GTEST_PROP(TankVariantProperties, MultiPortBooksAddUpExactlyAndEveryPortAndTh
     const double spent_before = tank.spent();
     std::vector<double> port_spent_before(ports);
     for (int p = 0; p < ports; ++p) port_spent_before[p] = tank.port_spent(p);
-    tank.gate(step.torque_nm, step.velocity_rad_s, gated);
+    passed(tank.gate(step.torque_nm, step.velocity_rad_s, gated));
     if (was_depleted) for (double w : gated) RC_ASSERT(w == 0.0);
     for (int i = 0; i < dofs; ++i) dq[i] = step.velocity_rad_s[i] * kInterval + step.deviation_rad[i];
-    tank.update_with_displacement(gated, dq);
+    energy_of(tank.update_with_displacement(gated, dq));
     RC_ASSERT(tank.level() <= level_before);
     EnergyBooks::Quanta port_sum = 0;
     for (int p = 0; p < ports; ++p) {

@@ -1,6 +1,8 @@
 // The tank beyond the paper (issue 18): smooth gating, power limit, refill stop, several ports, exact books.
 #include <gtest/gtest.h>
 
+#include "tick_checked.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -25,7 +27,7 @@ TankConfig banded(double e0, double eps, double band, GateProfile profile) {
 // Drains the tank by exactly `energy_j` with a 1-DoF step of 1 N·m.
 void drain(EnergyTank& tank, double energy_j) {
   const double w[1] = {1.0}, dq[1] = {energy_j};
-  tank.update_with_displacement(w, dq);
+  energy_of(tank.update_with_displacement(w, dq));
 }
 
 TEST(SmoothGate, ProfilesFallFromOneToZeroThroughTheBand) {
@@ -42,12 +44,12 @@ TEST(SmoothGate, ProfilesFallFromOneToZeroThroughTheBand) {
     EXPECT_DOUBLE_EQ(tank.gate_factor(), 0.5);
     const double w[2] = {2.0, -4.0};
     double w_bar[2];
-    EXPECT_TRUE(tank.gate(w, w_bar));
+    EXPECT_TRUE(passed(tank.gate(w, w_bar)));
     EXPECT_DOUBLE_EQ(w_bar[0], 1.0);
     EXPECT_DOUBLE_EQ(w_bar[1], -2.0);
     drain(tank, 1.0);  // 1.0 = ε: depleted, zero
     EXPECT_EQ(tank.gate_factor(), 0.0);
-    EXPECT_FALSE(tank.gate(w, w_bar));
+    EXPECT_FALSE(passed(tank.gate(w, w_bar)));
     EXPECT_EQ(w_bar[0], 0.0);
     EXPECT_FALSE(std::signbit(w_bar[1])) << "a zeroed torque is +0.0, as the hard gate writes";
   }
@@ -96,11 +98,11 @@ TEST(SmoothGate, TheBandLevelDoesNotDriftFromTheExactLevelOverAMillionTicks) {
     for (int k = 0; k < 1'000'000; ++k) {
       const double w[2] = {1.0 + 1e-3 * (k % 7), 0.3}, dq[2] = {0.01 + 1e-9 * (k % 13), 1e-4 / 3.0};
       double w_bar[2];
-      tank.gate(w, w_bar);
+      passed(tank.gate(w, w_bar));
       const double difference =
           std::fabs(tank.gate_factor() - level_gate_factor(tank.level(), 9e5, 2e5, profile));
       largest_difference = std::max(largest_difference, difference);
-      tank.update_with_displacement(w_bar, dq);
+      energy_of(tank.update_with_displacement(w_bar, dq));
     }
     ASSERT_GT(tank.level(), 9e5 + 1e4) << "the case must stay inside the band";
     ASSERT_LT(tank.level(), 1e6 - 1e3) << "and must have moved through it";
@@ -116,16 +118,19 @@ TEST(PowerLimit, ScalesTheTorqueSoThatThePredictedPowerIsTheLimit) {
   EnergyTank tank(config);
   const double w[2] = {2.0, 1.0}, qdot[2] = {2.0, 2.0};  // wᵀq̇ = 6 W
   double w_bar[2];
-  EXPECT_TRUE(tank.gate(w, qdot, w_bar));
+  EXPECT_TRUE(passed(tank.gate(w, qdot, w_bar)));
   EXPECT_DOUBLE_EQ(w_bar[0], 1.0);
   EXPECT_DOUBLE_EQ(w_bar[1], 0.5);
   const double braking[2] = {-2.0, -1.0};  // negative power is never limited
-  EXPECT_TRUE(tank.gate(braking, qdot, w_bar));
+  EXPECT_TRUE(passed(tank.gate(braking, qdot, w_bar)));
   EXPECT_EQ(w_bar[0], -2.0);
   EXPECT_EQ(w_bar[1], -1.0);
-  EXPECT_THROW(tank.gate(w, w_bar), std::logic_error) << "a limit without the velocity cannot be applied";
+  EXPECT_EQ(tank.gate(w, w_bar), TickStatus::fault_velocity_required)
+      << "a limit without the velocity cannot be applied: it fails closed";
+  EXPECT_EQ(w_bar[0], 0.0);
+  tank.reset();
   const double bad_qdot[2] = {NAN, 0.0};
-  EXPECT_THROW(tank.gate(w, bad_qdot, w_bar), std::invalid_argument);
+  EXPECT_EQ(tank.gate(w, bad_qdot, w_bar), TickStatus::fault_nonfinite_velocity);
 }
 
 TEST(PowerLimit, ComposesWithTheSmoothBandAsTheSmallerFactor) {
@@ -133,10 +138,13 @@ TEST(PowerLimit, ComposesWithTheSmoothBandAsTheSmallerFactor) {
   config.power_limit_w = 1.0;
   EnergyTank tank(config);
   const double qdot[1] = {1.0};
+  double factor[1];
   const double small[1] = {1.0};  // σ·wᵀq̇ = 0.5 W <= 1 W: σ alone
-  EXPECT_DOUBLE_EQ(tank.gate_factor(small, qdot), 0.5);
+  EXPECT_TRUE(passed(tank.gate_factors(small, qdot, factor)));
+  EXPECT_DOUBLE_EQ(factor[0], 0.5);
   const double large[1] = {4.0};  // σ·wᵀq̇ = 2 W: limited to 1/4
-  EXPECT_DOUBLE_EQ(tank.gate_factor(large, qdot), 0.25);
+  EXPECT_TRUE(passed(tank.gate_factors(large, qdot, factor)));
+  EXPECT_DOUBLE_EQ(factor[0], 0.25);
 }
 
 TEST(RefillStop, RefillsAreRefusedWholeAtOrAboveTheStopAndSaturatedAtEmax) {
@@ -148,17 +156,17 @@ TEST(RefillStop, RefillsAreRefusedWholeAtOrAboveTheStopAndSaturatedAtEmax) {
   EnergyTank tank(config);
   const double w[1] = {1.0};
   const double back[1] = {-1.0};
-  EXPECT_EQ(tank.update_with_displacement(w, back), 0.0) << "level 10 >= stop 8: refused";
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, back)), 0.0) << "level 10 >= stop 8: refused";
   EXPECT_EQ(tank.level(), 10.0);
   const double out[1] = {3.0};
-  tank.update_with_displacement(w, out);  // level 7 < 8
+  energy_of(tank.update_with_displacement(w, out));  // level 7 < 8
   const double far_back[1] = {-3.0};
-  EXPECT_EQ(tank.update_with_displacement(w, far_back), -3.0) << "below the stop: accepted whole";
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, far_back)), -3.0) << "below the stop: accepted whole";
   EXPECT_EQ(tank.level(), 10.0) << "may end above the stop by one interval's refill";
-  tank.update_with_displacement(w, out);
-  tank.update_with_displacement(w, out);  // level 4
+  energy_of(tank.update_with_displacement(w, out));
+  energy_of(tank.update_with_displacement(w, out));  // level 4
   const double huge_back[1] = {-20.0};
-  EXPECT_EQ(tank.update_with_displacement(w, huge_back), -8.0) << "saturated at e_max = 12";
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, huge_back)), -8.0) << "saturated at e_max = 12";
   EXPECT_EQ(tank.level(), 12.0);
   EXPECT_EQ(tank.refilled(), 11.0);
 }
@@ -207,7 +215,7 @@ TEST(ExactBooks, TheLevelChangeIsTheSameAtE0OneAndE0OneTrillion) {
   const double w[3] = {0.3, -1.7, 2.9};
   for (int k = 0; k < 1000; ++k) {
     const double dq[3] = {1e-4 * std::sin(0.1 * k), 1e-4 * std::cos(0.3 * k), 2e-5 * std::sin(0.7 * k)};
-    EXPECT_EQ(a.update_with_displacement(w, dq), b.update_with_displacement(w, dq));
+    EXPECT_EQ(energy_of(a.update_with_displacement(w, dq)), energy_of(b.update_with_displacement(w, dq)));
   }
   EXPECT_EQ(a.level_change_j(), b.level_change_j()) << "bit for bit, whatever e0";
   EXPECT_EQ(a.spent(), b.spent());
@@ -263,7 +271,7 @@ TEST(MultiPortTank, PortsShareOneLevelAndKeepTheirOwnBooks) {
   EXPECT_THROW(tank.port_index("wrist"), std::invalid_argument);
   const double w[3] = {1.0, 2.0, 4.0};
   const double dq[3] = {0.5, 0.25, -0.5};  // arm 1 J out; gripper −2 J: no_refill ignores it
-  EXPECT_EQ(tank.update_with_displacement(w, dq), 1.0);
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, dq)), 1.0);
   EXPECT_EQ(tank.port_spent(0), 1.0);
   EXPECT_EQ(tank.port_spent(1), 0.0);
   EXPECT_EQ(tank.level(), 9.0) << "a port absorbing energy does not pay for another's work";
@@ -277,12 +285,12 @@ TEST(MultiPortTank, PortAndTotalPowerLimits) {
   MultiPortTank tank(shared, {{"arm", 1, 2.0}, {"gripper", 1, std::nullopt}});
   const double w[2] = {4.0, 2.0}, qdot[2] = {1.0, 1.0};  // arm 4 W → limited to 2 W; gripper 2 W
   double w_bar[2];
-  EXPECT_TRUE(tank.gate(w, qdot, w_bar));
+  EXPECT_TRUE(passed(tank.gate(w, qdot, w_bar)));
   // Total predicted 4 W > 3 W: both scaled by 3/4.
   EXPECT_DOUBLE_EQ(w_bar[0], 2.0 * 0.75);
   EXPECT_DOUBLE_EQ(w_bar[1], 2.0 * 0.75);
   EXPECT_DOUBLE_EQ(w_bar[0] * qdot[0] + w_bar[1] * qdot[1], 3.0);
-  EXPECT_THROW(tank.gate(w, w_bar), std::logic_error);
+  EXPECT_EQ(tank.gate(w, w_bar), TickStatus::fault_velocity_required);
 }
 
 TEST(MultiPortTank, RefillsAreCreditedToTheOfferingPortsInOrderUpToEmax) {
@@ -293,7 +301,7 @@ TEST(MultiPortTank, RefillsAreCreditedToTheOfferingPortsInOrderUpToEmax) {
   MultiPortTank tank(shared, {{"a", 1, std::nullopt}, {"b", 1, std::nullopt}, {"c", 1, std::nullopt}});
   const double w[3] = {1.0, 1.0, 1.0};
   const double dq[3] = {-1.5, 0.5, -1.0};  // b: 0.5 J out (level 9.5), a and c offer 2.5 J, 1.5 J fits
-  EXPECT_EQ(tank.update_with_displacement(w, dq), 0.5 - 1.5);
+  EXPECT_EQ(energy_of(tank.update_with_displacement(w, dq)), 0.5 - 1.5);
   EXPECT_EQ(tank.level(), 11.0);
   EXPECT_EQ(tank.port_refilled(0), 1.5);
   EXPECT_EQ(tank.port_refilled(2), 0.0);
@@ -315,10 +323,10 @@ TEST(MultiPortTank, BadConfigsNameThePort) {
   MultiPortTank tank(shared, {{"arm", 2, std::nullopt}});
   const double w[3] = {1, 2, 3};
   double w_bar[3];
-  EXPECT_THROW(tank.gate(w, w_bar), std::invalid_argument) << "3 torques for 2 dofs";
+  EXPECT_EQ(tank.gate(w, w_bar), TickStatus::fault_size_mismatch) << "3 torques for 2 dofs";
 }
 
-TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsRefusedEvenWhenNoLimitWouldLookAtIt) {
+TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsAFaultEvenWhenNoLimitWouldLookAtIt) {
   TankConfig shared;
   shared.initial_energy_j = 10.0;
   // The gripper has no limit of its own: its predicted outflow max(0, σ·wᵀq̇) would turn a NaN into 0.
@@ -326,10 +334,13 @@ TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsRefusedEvenWhenNoLimitWouldLookAt
   const double qdot[2] = {1.0, 1.0};
   double w_bar[2] = {7.0, 7.0};
   const double nan_gripper[2] = {0.5, NAN};
-  EXPECT_THROW(tank.gate(nan_gripper, qdot, w_bar), std::invalid_argument);
+  EXPECT_EQ(tank.gate(nan_gripper, qdot, w_bar), TickStatus::fault_nonfinite_torque);
+  EXPECT_EQ(w_bar[0], 0.0) << "the output is zeroed on a fault";
+  tank.reset();
   const double w[2] = {0.5, 0.5}, inf_qdot[2] = {0.0, INFINITY};
-  EXPECT_THROW(tank.gate(w, inf_qdot, w_bar), std::invalid_argument);
-  EXPECT_EQ(w_bar[0], 7.0) << "nothing written on refusal";
+  w_bar[0] = 7.0;
+  EXPECT_EQ(tank.gate(w, inf_qdot, w_bar), TickStatus::fault_nonfinite_velocity);
+  EXPECT_EQ(w_bar[0], 0.0);
 }
 
 // A later port's bad work must not leave an earlier port's outflow booked (it once did: the arm's draw was in
@@ -337,36 +348,33 @@ TEST(MultiPortTank, NonFiniteTorqueOrVelocityIsRefusedEvenWhenNoLimitWouldLookAt
 TEST(MultiPortTank, ANonFiniteWorkInAnyPortLeavesEveryBookAndTheLevelUnchanged) {
   TankConfig shared;
   shared.initial_energy_j = 10.0;
-  MultiPortTank tank(shared, {{"arm", 1, std::nullopt}, {"gripper", 1, std::nullopt}});
-  const double w[2] = {2.0, 1.0}, dq[2] = {0.25, 0.5};
-  tank.update_with_displacement(w, dq);  // 0.5 J + 0.5 J
-  const EnergyBooks before = tank.books(), arm_before = tank.port_books(0);
-  const double level_before = tank.level();
   for (const double bad : {NAN, INFINITY}) {
+    MultiPortTank tank(shared, {{"arm", 1, std::nullopt}, {"gripper", 1, std::nullopt}});
+    const double w[2] = {2.0, 1.0}, dq[2] = {0.25, 0.5};
+    energy_of(tank.update_with_displacement(w, dq));  // 0.5 J + 0.5 J
+    const EnergyBooks before = tank.books(), arm_before = tank.port_books(0);
+    const double level_before = tank.level();
     const double bad_dq[2] = {0.25, bad};
-    EXPECT_THROW(tank.update_with_displacement(w, bad_dq), std::invalid_argument);
+    EXPECT_EQ(tank.update_with_displacement(w, bad_dq).status, TickStatus::fault_nonfinite_displacement);
     EXPECT_EQ(tank.level(), level_before);
     EXPECT_EQ(tank.level(), shared.initial_energy_j + tank.level_change_j());
     EXPECT_TRUE(tank.books().spent_quanta() == before.spent_quanta());
     EXPECT_TRUE(tank.books().change_quanta() == before.change_quanta());
     EXPECT_TRUE(tank.port_books(0).spent_quanta() == arm_before.spent_quanta()) << "the arm came first";
+    EXPECT_EQ(tank.spent(), 1.0);
   }
-  EXPECT_EQ(tank.spent(), 1.0);
 }
 
-TEST(PowerLimit, AnInfiniteVelocityIsRefusedNotTurnedIntoAZeroFactor) {
+TEST(PowerLimit, AnInfiniteVelocityIsAFaultNotTurnedIntoAZeroFactor) {
   TankConfig config;
   config.initial_energy_j = 10.0;
   config.power_limit_w = 1.0;
   EnergyTank tank(config);
   const double w[2] = {1.0, 1.0}, qdot[2] = {INFINITY, 0.0};
-  double w_bar[2];
-  try {
-    tank.gate(w, qdot, w_bar);
-    FAIL() << "an infinite velocity passed";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("joint velocity[0]"), std::string::npos) << e.what();
-  }
+  double w_bar[2] = {7.0, 7.0};
+  EXPECT_EQ(tank.gate(w, qdot, w_bar), TickStatus::fault_nonfinite_velocity);
+  EXPECT_EQ(w_bar[0], 0.0);
+  EXPECT_EQ(w_bar[1], 0.0);
 }
 
 }  // namespace

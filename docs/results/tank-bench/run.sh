@@ -20,7 +20,7 @@ build() {  # commit → $work/<commit>/tank_bench
     flags=-fno-semantic-interposition
   fi
   g++ -O3 -DNDEBUG -fPIC -std=c++20 $flags -shared -Wl,-soname,libetank_tank.so.0.2 -I"$dir/src" \
-      "$dir"/src/tank/*.cpp -o "$dir/libetank_tank.so.0.2"
+      $(find "$dir/src/tank" -name '*.cpp') -o "$dir/libetank_tank.so.0.2"
   ln -sf libetank_tank.so.0.2 "$dir/libetank_tank.so"
   g++ -O3 -DNDEBUG -std=c++20 -I"$dir/src" "$dir/bench/tank_bench.cpp" -L"$dir" -letank_tank \
       -Wl,-rpath,"$dir" -lbenchmark -lbenchmark_main -lpthread -o "$dir/tank_bench"
