@@ -5,6 +5,10 @@ etank_add_test(tank_test
 etank_add_test(tank_property_test
   SOURCES tank_property_test.cpp
   LIBS etank_tank rapidcheck)
+# The tick's fail-closed contract: faults at random ticks, the latch, noexcept (static checks).
+etank_add_test(tank_fault_test
+  SOURCES tank_fault_test.cpp
+  LIBS etank_tank rapidcheck)
 etank_add_test(tank_theory_test
   SOURCES exactness_test.cpp pbc_theorem_test.cpp
   LIBS etank_tank)
