@@ -66,14 +66,7 @@ TankUpdate MultiPortTank::refuse_update(TickStatus fault) noexcept {
   return {latch_.closed() ? TickStatus::fault_latched : latch_.latch(fault), 0.0};
 }
 
-TickStatus MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) noexcept {
-  if (w.size() != dofs_ || w_bar.size() != dofs_) [[unlikely]] {
-    return refuse(latch_.closed() ? TickStatus::fault_latched : TickStatus::fault_size_mismatch, w_bar);
-  }
-  return gate_by_level(w, w_bar);
-}
-
-TickStatus MultiPortTank::gate_by_level(std::span<const double> v, std::span<double> v_bar) noexcept {
+inline TickStatus MultiPortTank::scale_by_level(std::span<const double> v, std::span<double> v_bar) noexcept {
   if (latch_.closed()) [[unlikely]] return refuse(TickStatus::fault_latched, v_bar);
   if (limited_) [[unlikely]] return refuse(TickStatus::fault_velocity_required, v_bar);
   if (v.size() != v_bar.size()) [[unlikely]] return refuse(TickStatus::fault_size_mismatch, v_bar);
@@ -81,6 +74,17 @@ TickStatus MultiPortTank::gate_by_level(std::span<const double> v, std::span<dou
   const double factor = level_gate_(level_j_, band_offset_j_);
   detail::scale_torque(factor, v, v_bar);
   return factor > 0.0 ? TickStatus::ok : TickStatus::depleted;
+}
+
+TickStatus MultiPortTank::gate(std::span<const double> w, std::span<double> w_bar) noexcept {
+  if (w.size() != dofs_ || w_bar.size() != dofs_) [[unlikely]] {
+    return refuse(latch_.closed() ? TickStatus::fault_latched : TickStatus::fault_size_mismatch, w_bar);
+  }
+  return scale_by_level(w, w_bar);
+}
+
+TickStatus MultiPortTank::gate_by_level(std::span<const double> v, std::span<double> v_bar) noexcept {
+  return scale_by_level(v, v_bar);
 }
 
 inline TickStatus MultiPortTank::compute_factors(std::span<const double> w, std::span<const double> qdot,
@@ -151,8 +155,14 @@ TankUpdate MultiPortTank::update_with_displacement(std::span<const double> w,
     return refuse_update(TickStatus::fault_size_mismatch);
   }
   return account(
-      [&](const Port& port) { return detail::dot_interleaved(slice(w, port), slice(displacement, port)); },
-      {{w, TickStatus::fault_nonfinite_torque}, {displacement, TickStatus::fault_nonfinite_displacement}});
+      // The spans by value: in registers, not reloaded after each store to a port's scratch.
+      [w, displacement](const Port& port) {
+        return detail::dot_interleaved(slice(w, port), slice(displacement, port));
+      },
+      [&] {
+        return detail::classify_fault(
+            {{w, TickStatus::fault_nonfinite_torque}, {displacement, TickStatus::fault_nonfinite_displacement}});
+      });
 }
 
 TankUpdate MultiPortTank::update(std::span<const double> w, std::span<const double> q_before,
@@ -162,19 +172,21 @@ TankUpdate MultiPortTank::update(std::span<const double> w, std::span<const doub
     return refuse_update(TickStatus::fault_size_mismatch);
   }
   return account(
-      [&](const Port& port) {
+      [w, q_before, q_after](const Port& port) {
         const std::size_t first = port.first;
         return detail::sum_interleaved(port.dofs, [&](std::size_t i) {
           return w[first + i] * (q_after[first + i] - q_before[first + i]);  // as EnergyTank::update
         });
       },
-      {{w, TickStatus::fault_nonfinite_torque},
-       {q_before, TickStatus::fault_nonfinite_position},
-       {q_after, TickStatus::fault_nonfinite_position}});
+      [&] {
+        return detail::classify_fault({{w, TickStatus::fault_nonfinite_torque},
+                                       {q_before, TickStatus::fault_nonfinite_position},
+                                       {q_after, TickStatus::fault_nonfinite_position}});
+      });
 }
 
-template <class PortWork>
-TankUpdate MultiPortTank::account(PortWork port_work, std::initializer_list<detail::TickInput> inputs) noexcept {
+template <class PortWork, class FaultCause>
+TankUpdate MultiPortTank::account(PortWork port_work, FaultCause fault_cause) noexcept {
   // Every port's work and outflow booking before anything is booked: a non-finite or absurd work leaves the
   // tank unchanged. The outflows are converted once each: booked in the port's books, and their sum in the
   // tank's once, so that the ports' books add up to the tank's exactly.
@@ -185,7 +197,7 @@ TankUpdate MultiPortTank::account(PortWork port_work, std::initializer_list<deta
     const double work_j = port_work(port);  // an EnergyTank's quanta
     port.work_j = work_j;
     if (!(std::fabs(work_j) <= EnergyBooks::kMaxBookingJ)) [[unlikely]] {
-      return refuse_update(detail::classify_fault(inputs));
+      return refuse_update(fault_cause());
     }
     if (work_j >= 0.0) {
       port.outflow = EnergyBooks::outflow_unchecked(work_j);
@@ -210,7 +222,7 @@ TankUpdate MultiPortTank::account(PortWork port_work, std::initializer_list<deta
   return account_with_refill(drawn, offered_j);
 }
 
-TankUpdate MultiPortTank::account_with_refill(const EnergyBooks::Booking& drawn, double offered_j) noexcept {
+TankUpdate MultiPortTank::account_with_refill(EnergyBooks::Booking drawn, double offered_j) noexcept {
   // What comes back: the shared rule decides on the total offered, with the level after this interval's
   // outflows, and the accepted energy is credited to the offering ports in port order. Everything is
   // converted and checked against the books' capacity before any book takes a quantum.

@@ -25,7 +25,6 @@
 // (tank/energy_tank.hpp, tank/tick_status.hpp).
 #include <cstddef>
 #include <cstdint>
-#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <span>
@@ -125,17 +124,20 @@ class MultiPortTank {
     TankPort config;
   };
   static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+  // gate_by_level()'s body, inline into gate() too: one call per tick rather than two.
+  [[gnu::always_inline]] inline TickStatus scale_by_level(std::span<const double> v, std::span<double> v_bar) noexcept;
   // Sets every port's own factor (σ and its port limit) in Port::factor and its total limit's share in
   // total_share (1 without one): a port's final factor is Port::factor · total_share. Checks w and q̇.
   // Inline into gate() and gate_factors(): one call fewer on every tick.
   [[gnu::always_inline]] inline TickStatus compute_factors(std::span<const double> w,
                                                            std::span<const double> qdot,
                                                            double& total_share) noexcept;
-  // Both updates: port_work(port) is the port's w_pᵀΔq_p; inputs names the vectors for a fault's cause.
-  template <class PortWork>
-  TankUpdate account(PortWork port_work, std::initializer_list<detail::TickInput> inputs) noexcept;
+  // Both updates: port_work(port) is the port's w_pᵀΔq_p; fault_cause() names the input at fault, called on
+  // that rare path only (building its list of inputs on every tick cost 20 instructions).
+  template <class PortWork, class FaultCause>
+  TankUpdate account(PortWork port_work, FaultCause fault_cause) noexcept;
   // account()'s end when some port offered energy back (offered_j > 0 [J]): the shared refill rule (header).
-  TankUpdate account_with_refill(const EnergyBooks::Booking& drawn, double offered_j) noexcept;
+  TankUpdate account_with_refill(EnergyBooks::Booking drawn, double offered_j) noexcept;
   // A fault: zeroes `out` (every entry), latches (if still open); fault_latched if it already was.
   [[gnu::cold, gnu::noinline]] TickStatus refuse(TickStatus fault, std::span<double> out) noexcept;
   [[gnu::cold, gnu::noinline]] TankUpdate refuse_update(TickStatus fault) noexcept;  // books nothing
