@@ -57,7 +57,7 @@ struct RawCheetah {
   }
 };
 
-std::unique_ptr<core::Env> make_cheetah(tank::TankMode mode, bool leg_ports) {
+std::unique_ptr<core::Env> make_cheetah(core::TankMode mode, bool leg_ports) {
   stack::EnvConfig config;
   config.name = "cheetah";
   config.tank_mode = mode;
@@ -84,7 +84,7 @@ double run_env_episode(core::Env& env, const std::vector<double>& actions) {
 
 void BM_CheetahRawMujoco(benchmark::State& state) {
   RawCheetah raw;
-  auto initial_states = make_cheetah(tank::TankMode::off, false);
+  auto initial_states = make_cheetah(core::TankMode::off, false);
   const std::vector<double> actions = episode_actions();
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -99,7 +99,7 @@ void BM_CheetahRawMujoco(benchmark::State& state) {
 BENCHMARK(BM_CheetahRawMujoco)->Unit(benchmark::kMillisecond);
 
 void BM_CheetahEnv(benchmark::State& state) {
-  const auto mode = static_cast<tank::TankMode>(state.range(0));
+  const auto mode = static_cast<core::TankMode>(state.range(0));
   const bool leg_ports = state.range(1) != 0;
   auto env = make_cheetah(mode, leg_ports);
   state.SetLabel(std::string(tank::to_string(mode)) + (leg_ports ? " back:3,front:3" : ""));
@@ -112,15 +112,15 @@ void BM_CheetahEnv(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kEpisodeSteps);
 }
 BENCHMARK(BM_CheetahEnv)
-    ->Args({static_cast<int>(tank::TankMode::off), 0})
-    ->Args({static_cast<int>(tank::TankMode::inference), 0})
-    ->Args({static_cast<int>(tank::TankMode::extended_state), 0})
-    ->Args({static_cast<int>(tank::TankMode::inference), 1})
+    ->Args({static_cast<int>(core::TankMode::off), 0})
+    ->Args({static_cast<int>(core::TankMode::inference), 0})
+    ->Args({static_cast<int>(core::TankMode::extended_state), 0})
+    ->Args({static_cast<int>(core::TankMode::inference), 1})
     ->Unit(benchmark::kMillisecond);
 
 void BM_CheetahOverhead(benchmark::State& state) {
   RawCheetah raw;
-  auto env = make_cheetah(tank::TankMode::inference, false);
+  auto env = make_cheetah(core::TankMode::inference, false);
   const std::vector<double> actions = episode_actions();
   using Clock = std::chrono::steady_clock;
   Clock::duration raw_time{}, env_time{};

@@ -14,7 +14,7 @@ namespace {
 TEST(CheetahStepAllocation, ResetAndStepWithTheLegsAsPortsAllocateNothing) {
   stack::EnvConfig config;
   config.name = "cheetah";
-  config.tank_mode = tank::TankMode::extended_state;
+  config.tank_mode = core::TankMode::extended_state;
   config.tank.initial_energy_j = 300.0;  // depletes on the way: both sides of the gate are exercised
   config.tank_ports = tank::parse_tank_ports("back:3,front:3");
   config.max_episode_steps = 200;

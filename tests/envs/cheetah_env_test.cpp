@@ -339,7 +339,7 @@ TEST_P(CheetahBooks, TankAndResidualCloseAgainstTheRawLoopAtEveryStep) {
 
 INSTANTIATE_TEST_SUITE_P(Rules, CheetahBooks, ::testing::Values(tank::UpdateRule::no_refill, tank::UpdateRule::exact));
 
-stack::EnvConfig cheetah_config(tank::TankMode mode, double initial_energy_j = 1e9) {
+stack::EnvConfig cheetah_config(core::TankMode mode, double initial_energy_j = 1e9) {
   stack::EnvConfig config;
   config.name = "cheetah";
   config.tank_mode = mode;
@@ -352,10 +352,10 @@ const sim::MujocoEnv& task_of(core::Env& env) { return dynamic_cast<const sim::M
 // --tank-ports back:3,front:3: the two legs' books add up to the tank's exactly (integer quanta) at every step,
 // and the physics is the plain tank's without the gate.
 TEST(CheetahTankPorts, TheLegsBooksAddUpExactlyToTheTanks) {
-  stack::EnvConfig config = cheetah_config(tank::TankMode::off);
+  stack::EnvConfig config = cheetah_config(core::TankMode::off);
   config.tank_ports = tank::parse_tank_ports("back:3,front:3");
   auto ported = stack::make_env(config);
-  auto plain = stack::make_env(cheetah_config(tank::TankMode::off));
+  auto plain = stack::make_env(cheetah_config(core::TankMode::off));
   ASSERT_EQ(ported->spec().tank_port_names, (std::vector<std::string>{"back", "front"}));
   const tank::ConfiguredTank& tank = task_of(*ported).energy_tank();
   ported->reset(2);
@@ -378,7 +378,7 @@ TEST(CheetahTankPorts, TheLegsBooksAddUpExactlyToTheTanks) {
 }
 
 std::string ports_error(const char* text) {
-  stack::EnvConfig config = cheetah_config(tank::TankMode::inference);
+  stack::EnvConfig config = cheetah_config(core::TankMode::inference);
   config.tank_ports = tank::parse_tank_ports(text);
   try {
     stack::make_env(config);
@@ -401,7 +401,7 @@ TEST(CheetahTankPorts, PortsThatAreNotTheLegsAreRefusedNamingThem) {
 // Rewards go negative, so Extended Termination is refused, in one line naming the task and the way out.
 TEST(CheetahTankModes, ExtendedTerminationIsRefusedInOneLine) {
   try {
-    stack::make_env(cheetah_config(tank::TankMode::extended_termination, 100.0));
+    stack::make_env(cheetah_config(core::TankMode::extended_termination, 100.0));
     FAIL() << "accepted";
   } catch (const UserError& error) {
     const std::string message = error.what();
@@ -414,7 +414,7 @@ TEST(CheetahTankModes, ExtendedTerminationIsRefusedInOneLine) {
 // Extended State: the level fraction is the 18th observation, and once the budget is spent the gate holds
 // every motor at zero torque for the rest of the episode.
 TEST(CheetahTankModes, ExtendedStateAppendsTheLevelAndTheGateCutsTheMotors) {
-  auto env = stack::make_env(cheetah_config(tank::TankMode::extended_state, 200.0));
+  auto env = stack::make_env(cheetah_config(core::TankMode::extended_state, 200.0));
   ASSERT_EQ(env->spec().observation_size, 18u);
   const core::ResetResult reset = env->reset(1);
   EXPECT_DOUBLE_EQ(reset.observation[17], 1.0);
@@ -440,7 +440,7 @@ TEST(CheetahTankModes, ExtendedStateAppendsTheLevelAndTheGateCutsTheMotors) {
 }
 
 TEST(CheetahModel, AModelWithoutTheLegMotorsIsRefusedNamingWhatIsMissing) {
-  stack::EnvConfig config = cheetah_config(tank::TankMode::off);
+  stack::EnvConfig config = cheetah_config(core::TankMode::off);
   config.model_file = "pendulum.xml";
   try {
     stack::make_env(config);
