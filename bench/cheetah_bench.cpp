@@ -102,7 +102,7 @@ void BM_CheetahEnv(benchmark::State& state) {
   const auto mode = static_cast<core::TankMode>(state.range(0));
   const bool leg_ports = state.range(1) != 0;
   auto env = make_cheetah(mode, leg_ports);
-  state.SetLabel(std::string(tank::to_string(mode)) + (leg_ports ? " back:3,front:3" : ""));
+  state.SetLabel(std::string(core::to_string(mode)) + (leg_ports ? " back:3,front:3" : ""));
   const std::vector<double> actions = episode_actions();
   std::uint64_t seed = 0;
   for (auto _ : state) {

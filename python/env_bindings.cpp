@@ -208,7 +208,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_m
   config.passivity_tolerance_j = passivity_tolerance_j;
   config.max_episode_steps = max_episode_steps;
   if (model_file) config.model_file = *model_file;
-  return std::make_unique<Env>(stack::make_env(config), std::string(tank::to_string(config.tank_mode)),
+  return std::make_unique<Env>(stack::make_env(config), std::string(core::to_string(config.tank_mode)),
                                max_episode_steps, rendering);
 }
 
