@@ -165,7 +165,8 @@ void MujocoEnv::run_substep(std::span<const double> action) {
   }
   const tank::TankUpdate booked = tank_.update_with_displacement(substep_tau_, substep_dq_);
   if (tank::is_fault(booked.status)) [[unlikely]] {
-    refuse_tank_fault("update", booked.status, {substep_tau_, "applied torque"}, {substep_dq_, "displacement"});
+    refuse_tank_fault("update with the applied torques", booked.status, {substep_tau_, "applied torque"},
+                      {substep_dq_, "displacement"});
   }
   substep_delta_e_j_ = booked.energy_j;
   substep_port_work_j_ = substep_port_work_j();
@@ -191,7 +192,8 @@ void MujocoEnv::gate_controls(std::span<double> ctrl) {
   if (!shaped_gate_) {
     // The paper's switch: all or nothing, bit for bit as it always was.
     const tank::TickStatus gated = tank_.gate(ctrl, ctrl);
-    if (tank::is_fault(gated)) [[unlikely]] refuse_tank_fault("gate", gated, {ctrl, "actuator control"}, {});
+    // In place: on a fault the controls are already +0.0, so the message can name the vector only.
+    if (tank::is_fault(gated)) [[unlikely]] refuse_tank_fault("gate of the actuator controls", gated, {}, {});
     return;
   }
   // MuJoCo clamps the control (ctrlrange) and the force (forcerange) after the gate, which would undo the
@@ -217,7 +219,8 @@ void MujocoEnv::gate_controls(std::span<double> ctrl) {
   // factor of the joint it drives.
   const tank::TickStatus gated = tank_.gate_factors(gate_tau_, gate_qdot_, gate_factor_);
   if (tank::is_fault(gated)) [[unlikely]] {
-    refuse_tank_fault("gate", gated, {gate_tau_, "joint torque"}, {gate_qdot_, "joint velocity"});
+    std::fill(ctrl.begin(), ctrl.end(), 0.0);  // fail closed as the tank does: NaN · 0 would still be NaN
+    refuse_tank_fault("gate of the joint torques", gated, {gate_tau_, "joint torque"}, {gate_qdot_, "joint velocity"});
   }
   for (int a = 0; a < model_->nu; ++a) ctrl[a] *= gate_factor_[actuator_joint_[a]];
 }

@@ -24,7 +24,6 @@ class GlitchingTransducer final : public Transducer {
                         std::span<double> ctrl) override {
     ctrl[0] = substep_++ >= glitch_at_ ? std::numeric_limits<double>::quiet_NaN() : action[0];
   }
-  void rearm() { substep_ = 0; }
 
  private:
   int glitch_at_;
@@ -35,12 +34,8 @@ class GlitchingTransducer final : public Transducer {
 class GlitchEnv final : public MujocoEnv {
  public:
   GlitchEnv(PhysicsOptions options, int glitch_at)
-      : MujocoEnv(load_model(find_asset("pendulum.xml")), task(), options, [this, glitch_at](const mjModel&) {
-          auto transducer = std::make_unique<GlitchingTransducer>(glitch_at);
-          transducer_ = transducer.get();
-          return transducer;
-        }) {}
-  GlitchingTransducer* transducer_ = nullptr;
+      : MujocoEnv(load_model(find_asset("pendulum.xml")), task(), options,
+                  [glitch_at](const mjModel&) { return std::make_unique<GlitchingTransducer>(glitch_at); }) {}
 
  private:
   static TaskSpec task() {
@@ -75,14 +70,15 @@ TEST(TankFaultEnv, ANonFiniteControlIsAUserErrorAndTheTankFailedClosed) {
   env.reset(0);
   const std::string error = step_error(env);
   EXPECT_NE(error.find("environment 'glitch'"), std::string::npos) << error;
-  EXPECT_NE(error.find("energy tank refused the gate"), std::string::npos) << error;
-  EXPECT_NE(error.find("actuator control[0] is nan"), std::string::npos) << error;
+  // The gate works in place: the bad control is already +0.0 when the environment raises, so the message
+  // names the vector, not the entry.
+  EXPECT_NE(error.find("energy tank refused the gate of the actuator controls"), std::string::npos) << error;
+  EXPECT_NE(error.find("not finite"), std::string::npos) << error;
   EXPECT_EQ(env.energy_tank().fault(), tank::TickStatus::fault_nonfinite_torque);
   // The tank zeroed the control it refused before the environment raised: nothing bad reached MuJoCo.
   EXPECT_EQ(env.data().ctrl[0], 0.0);
   EXPECT_FALSE(std::signbit(env.data().ctrl[0]));
 
-  env.transducer_->rearm();
   env.reset(0);
   EXPECT_EQ(env.energy_tank().fault(), tank::TickStatus::ok) << "reset() reopens the tank";
   EXPECT_EQ(env.energy_tank().fault_count(), 1u);
@@ -97,7 +93,7 @@ TEST(TankFaultEnv, AShapedGateRefusesANonFiniteControlToo) {
   env.reset(0);
   const std::string error = step_error(env);
   EXPECT_NE(error.find("environment 'glitch'"), std::string::npos) << error;
-  EXPECT_NE(error.find("energy tank refused the gate"), std::string::npos) << error;
+  EXPECT_NE(error.find("energy tank refused the gate of the joint torques"), std::string::npos) << error;
   EXPECT_NE(error.find("joint torque[0] is nan"), std::string::npos) << error;
   EXPECT_EQ(env.energy_tank().fault(), tank::TickStatus::fault_nonfinite_torque);
   EXPECT_EQ(env.data().ctrl[0], 0.0);

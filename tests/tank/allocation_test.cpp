@@ -5,6 +5,7 @@
 
 #include "../support/allocation_counter.hpp"
 
+#include <limits>
 #include <vector>
 
 #include "tank/configured_tank.hpp"
@@ -60,6 +61,32 @@ TEST(TankAllocation, AConfiguredTankOfPortsGatesAndUpdatesWithoutAllocating) {
   tank.reset();
   EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
   EXPECT_EQ(tank.level(), 5.0);
+}
+
+// A fault is a status, not an exception with a message: refusing a bad input, and every call while the tank
+// is closed, allocates nothing either (a throw used to build a std::string).
+TEST(TankAllocation, FaultsAndTheClosedTankAllocateNothing) {
+  TankConfig config;
+  config.initial_energy_j = 5.0;
+  config.power_limit_w = 30.0;
+  ConfiguredTank plain(config);
+  ConfiguredTank ported(config, {{"arm", 5, 20.0}, {"gripper", 2, std::nullopt}});
+  const std::vector<double> w(7, 1.0), qdot(7, 2.0), dq(7, 0.01);
+  std::vector<double> bad = w, factors(7), longer(8);
+  bad[3] = std::numeric_limits<double>::quiet_NaN();
+  const long before = testing_support::allocations_so_far();
+  for (ConfiguredTank* tank : {&plain, &ported}) {
+    for (int k = 0; k < 100; ++k) {
+      EXPECT_TRUE(is_fault(tank->gate_factors(bad, qdot, factors)));  // latches, then stays closed
+      EXPECT_TRUE(is_fault(tank->gate(w, factors)));                  // no q̇ for a limit
+      EXPECT_TRUE(is_fault(tank->update_with_displacement(bad, dq).status));
+      EXPECT_TRUE(is_fault(tank->gate_factors(w, qdot, longer)));
+      tank->reset();
+    }
+  }
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
+  EXPECT_EQ(plain.fault_count(), 100u) << "one latch per round: the calls while closed are refusals, not faults";
+  EXPECT_EQ(ported.fault_count(), 100u);
 }
 
 }  // namespace
