@@ -4,6 +4,7 @@
     tank = etank.EnergyTank(initial_energy_j=3.0, threshold_j=0.0)
     w_bar = tank.gate(w)                       # w while the tank holds energy, zeros once it is empty
     tank.update(w_bar, q_before, q_after)      # the energy the torque put in over the interval [J]
+    # a NaN/Inf or a wrong size raises ValueError and closes the tank (tank.fault names why) until reset()
     # beyond the paper: a fade-out band, a power limit (the gate then takes qdot), named ports
     tank = etank.EnergyTank(initial_energy_j=3.0, smooth_band_j=0.5, power_limit_w=20.0)
     w_bar = tank.gate(w, qdot)

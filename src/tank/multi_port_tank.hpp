@@ -133,7 +133,7 @@ class MultiPortTank {
                                                            std::span<const double> qdot,
                                                            double& total_share) noexcept;
   // Both updates: port_work(port) is the port's w_pᵀΔq_p; fault_cause() names the input at fault, called on
-  // that rare path only (building its list of inputs on every tick cost 20 instructions).
+  // that rare path only.
   template <class PortWork, class FaultCause>
   TankUpdate account(PortWork port_work, FaultCause fault_cause) noexcept;
   // account()'s end when some port offered energy back (offered_j > 0 [J]): the shared refill rule (header).
