@@ -137,18 +137,12 @@ class DoorEnv final : public sim::MujocoEnv {
 
   double reward(const mjData& data, std::span<const double> mean_torque_nm) const override {
     (void)mean_torque_nm;
-    if (data.qpos[ids_.hinge_qpos] > kDoorSuccessHingeRad) return 1.0;
     const double distance_m = mju_dist3(data.site_xpos + 3 * ids_.handle_site, data.site_xpos + 3 * ids_.grip_site);
-    const double reach = 0.25 * (1.0 - std::tanh(10.0 * distance_m));
-    const double turn = std::clamp(0.25 * std::abs(data.qpos[ids_.latch_qpos] / (pi / 2.0)), 0.0, 0.25);
-    return reach + turn;
+    return door_reward(data.qpos[ids_.hinge_qpos], data.qpos[ids_.latch_qpos], distance_m);
   }
 
   void compute_metrics(const mjData& data, std::span<double> metrics) const override {
-    const double hinge_rad = data.qpos[ids_.hinge_qpos];
-    metrics[0] = hinge_rad;
-    metrics[1] = data.qpos[ids_.latch_qpos];
-    metrics[2] = hinge_rad > kDoorSuccessHingeRad ? 1.0 : 0.0;
+    write_door_metrics(data.qpos[ids_.hinge_qpos], data.qpos[ids_.latch_qpos], metrics);
   }
 
   DoorIds ids_;

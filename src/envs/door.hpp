@@ -11,11 +11,14 @@
 //   reward:      1 on success (hinge > 0.3 rad), else 0.25 (1 − tanh(10 ‖handle − grip‖))
 //                + clip(0.25 |latch / (π/2)|, 0, 0.25): in [0, 1], so Extended Termination is admissible
 //   metrics:     hinge_angle_rad, latch_angle_rad, success (1 while the hinge exceeds 0.3 rad, else 0)
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <span>
 
 #include "sim/mujoco_env.hpp"
 
@@ -23,6 +26,23 @@ namespace etank::envs {
 
 inline constexpr const char* kDoorAsset = "door/door.xml";
 inline constexpr double kDoorSuccessHingeRad = 0.3;
+
+// robosuite's Door reward with the latch, per agent step (etank's Door and the robosuite-compatible one): 1
+// once the hinge is past kDoorSuccessHingeRad, otherwise reach 0.25·(1 − tanh(10·d)) for the handle-to-gripper
+// distance d [m] plus turn 0.25·min(1, |latch| / (π/2)). In [0, 1].
+inline double door_reward(double hinge_rad, double latch_rad, double handle_to_gripper_m) {
+  if (hinge_rad > kDoorSuccessHingeRad) return 1.0;
+  const double reach = 0.25 * (1.0 - std::tanh(10.0 * handle_to_gripper_m));
+  const double turn = std::clamp(0.25 * std::abs(latch_rad / (std::numbers::pi / 2.0)), 0.0, 0.25);
+  return reach + turn;
+}
+
+// The Door tasks' metrics, in TaskSpec::metric_names' order: hinge_angle_rad, latch_angle_rad, success.
+inline void write_door_metrics(double hinge_rad, double latch_rad, std::span<double> metrics) {
+  metrics[0] = hinge_rad;
+  metrics[1] = latch_rad;
+  metrics[2] = hinge_rad > kDoorSuccessHingeRad ? 1.0 : 0.0;
+}
 // The Panda's arm joints (their actuators share the names) and its initial posture q₀ (robosuite's).
 inline constexpr std::array<const char*, 7> kDoorArmJoints = {"joint1", "joint2", "joint3", "joint4",
                                                               "joint5", "joint6", "joint7"};

@@ -11,29 +11,6 @@
 #include "sim/model.hpp"
 
 namespace etank::sim {
-namespace {
-
-// The transducer's torque must reach the joint unchanged, so only plain joint motors qualify.
-void require_joint_motor(const mjModel& model, int actuator, const std::string& name) {
-  const int joint = model.actuator_trnid[2 * actuator];
-  const bool joint_motor = model.actuator_trntype[actuator] == mjTRN_JOINT &&
-                           model.actuator_dyntype[actuator] == mjDYN_NONE &&
-                           model.actuator_biastype[actuator] == mjBIAS_NONE &&
-                           model.actuator_gear[6 * actuator] == 1.0 &&
-                           (model.jnt_type[joint] == mjJNT_HINGE || model.jnt_type[joint] == mjJNT_SLIDE);
-  if (!joint_motor) {
-    throw UserError(fmt::format("joint-velocity transducer: actuator '{}' must be a motor with gear 1 on a "
-                                "hinge or slide joint",
-                                name));
-  }
-  if (!model.actuator_ctrllimited[actuator]) {
-    throw UserError(fmt::format("joint-velocity transducer: actuator '{}' has no ctrlrange (the torque limit "
-                                "that scales kp)",
-                                name));
-  }
-}
-
-}  // namespace
 
 double gravity_compensation_torque(const mjModel& model, const mjData& data, int joint) {
   const int body = model.jnt_bodyid[joint];
@@ -61,8 +38,8 @@ JointVelocityTransducer::JointVelocityTransducer(const mjModel& model, JointVelo
                                             config.max_velocity_rad_s));
   }
   for (const std::string& name : config.velocity_actuators) {
-    const int actuator = require_id(model, mjOBJ_ACTUATOR, name);
-    require_joint_motor(model, actuator, name);
+    const int actuator =
+        require_ranged_joint_motor(model, name, "joint-velocity transducer", "the torque limit that scales kp");
     const int joint = model.actuator_trnid[2 * actuator];
     velocity_actuators_.push_back({actuator, model.jnt_dofadr[joint], joint});
     const double range_width = model.actuator_ctrlrange[2 * actuator + 1] - model.actuator_ctrlrange[2 * actuator];

@@ -94,4 +94,22 @@ int require_id(const mjModel& model, mjtObj type, std::string_view name) {
       fmt::format("the model has no {} named '{}' (known: {})", kind, name, known.empty() ? "none" : known));
 }
 
+int require_ranged_joint_motor(const mjModel& model, std::string_view name, std::string_view who,
+                               std::string_view range_use) {
+  const int actuator = require_id(model, mjOBJ_ACTUATOR, name);
+  const int joint = model.actuator_trnid[2 * actuator];
+  const bool joint_motor = model.actuator_trntype[actuator] == mjTRN_JOINT &&
+                           model.actuator_dyntype[actuator] == mjDYN_NONE &&
+                           model.actuator_biastype[actuator] == mjBIAS_NONE &&
+                           model.actuator_gear[6 * actuator] == 1.0 &&
+                           (model.jnt_type[joint] == mjJNT_HINGE || model.jnt_type[joint] == mjJNT_SLIDE);
+  if (!joint_motor) {
+    throw UserError(fmt::format("{}: actuator '{}' must be a motor with gear 1 on a hinge or slide joint", who, name));
+  }
+  if (!model.actuator_ctrllimited[actuator]) {
+    throw UserError(fmt::format("{}: actuator '{}' has no ctrlrange ({})", who, name, range_use));
+  }
+  return actuator;
+}
+
 }  // namespace etank::sim

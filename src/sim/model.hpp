@@ -35,4 +35,11 @@ std::filesystem::path find_asset(const std::filesystem::path& relative_path);
 // object kind and the name when it does not exist, listing the names that do.
 int require_id(const mjModel& model, mjtObj type, std::string_view name);
 
+// The id of actuator `name` when it drives one hinge or slide joint directly with a torque range: a motor of
+// gear 1, no activation dynamics, no bias, ctrllimited — so that a controller's torque reaches the joint
+// unchanged (what the tank books). Throws UserError "<who>: actuator 'NAME' must be …" or "… has no ctrlrange
+// (<range_use>)".
+int require_ranged_joint_motor(const mjModel& model, std::string_view name, std::string_view who,
+                               std::string_view range_use);
+
 }  // namespace etank::sim

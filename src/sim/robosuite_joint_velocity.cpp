@@ -15,28 +15,7 @@
 namespace etank::sim {
 namespace {
 
-// The controller's torque must reach the joint unchanged (the tank books qfrc_actuator), so only plain joint
-// motors with a torque range qualify.
-int require_ranged_joint_motor(const mjModel& model, const std::string& name) {
-  const int actuator = require_id(model, mjOBJ_ACTUATOR, name);
-  const int joint = model.actuator_trnid[2 * actuator];
-  const bool joint_motor = model.actuator_trntype[actuator] == mjTRN_JOINT &&
-                           model.actuator_dyntype[actuator] == mjDYN_NONE &&
-                           model.actuator_biastype[actuator] == mjBIAS_NONE &&
-                           model.actuator_gear[6 * actuator] == 1.0 &&
-                           (model.jnt_type[joint] == mjJNT_HINGE || model.jnt_type[joint] == mjJNT_SLIDE);
-  if (!joint_motor) {
-    throw UserError(fmt::format("robosuite joint-velocity controller: actuator '{}' must be a motor with gear 1 "
-                                "on a hinge or slide joint",
-                                name));
-  }
-  if (!model.actuator_ctrllimited[actuator]) {
-    throw UserError(fmt::format("robosuite joint-velocity controller: actuator '{}' has no ctrlrange (its torque "
-                                "limit)",
-                                name));
-  }
-  return actuator;
-}
+constexpr std::string_view kController = "robosuite joint-velocity controller";
 
 void require_positive(double value, const char* what) {
   if (!(value > 0.0) || !std::isfinite(value)) {
@@ -57,7 +36,7 @@ RobosuiteJointVelocityController::RobosuiteJointVelocityController(const mjModel
   require_positive(config_.gripper_speed, "gripper_speed");
   for (const std::string& name : config_.arm_actuators) {
     ArmJoint joint;
-    joint.actuator = require_ranged_joint_motor(model, name);
+    joint.actuator = require_ranged_joint_motor(model, name, kController, "its torque limit");
     joint.dof = model.jnt_dofadr[model.actuator_trnid[2 * joint.actuator]];
     joint.low_nm = model.actuator_ctrlrange[2 * joint.actuator];
     joint.high_nm = model.actuator_ctrlrange[2 * joint.actuator + 1];
@@ -66,7 +45,7 @@ RobosuiteJointVelocityController::RobosuiteJointVelocityController(const mjModel
   }
   for (std::size_t i = 0; i < fingers_.size(); ++i) {
     Finger& finger = fingers_[i];
-    finger.actuator = require_ranged_joint_motor(model, config_.finger_actuators[i]);
+    finger.actuator = require_ranged_joint_motor(model, config_.finger_actuators[i], kController, "its torque limit");
     const int joint = model.actuator_trnid[2 * finger.actuator];
     if (!model.jnt_limited[joint]) {
       throw UserError(fmt::format("robosuite joint-velocity controller: finger '{}' has no joint range (the span of "
