@@ -193,6 +193,9 @@ TEST_F(TrainCliTest, BadResumesAreOneLine) {
             std::string::npos);
   const fs::path broken = root_ / "broken";
   fs::copy(run_dir(), broken, fs::copy_options::recursive);
+  // Without an earlier generation to fall back on (reliability's DamagedCheckpoint tests cover the fallback),
+  // a damaged newest checkpoint is refused with its cause.
+  fs::remove_all(broken / "checkpoints/previous");
   {
     std::fstream file(broken / "checkpoints/latest/learner.pt", std::ios::in | std::ios::out | std::ios::binary);
     file.seekp(1000);
