@@ -6,7 +6,8 @@ add_library(etank_tank
   gate_shaping.cpp
   multi_port_tank.cpp
   tank_ports.cpp
-  configured_tank.cpp)
+  configured_tank.cpp
+  energy_window.cpp)
 target_link_libraries(etank_tank PRIVATE etank_warnings)
 etank_library(etank_tank COMPONENT tank)
 # An API page of the tank's headers (build/<type>/docs/api/html, target etank_tank_docs) when Doxygen is

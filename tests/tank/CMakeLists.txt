@@ -16,3 +16,7 @@ etank_add_test(tank_theory_test
 etank_add_test(tank_allocation_test
   SOURCES allocation_test.cpp ../support/allocation_counter.cpp
   LIBS etank_tank)
+# The largest outflow over any window of N intervals (what an energy budget bounds).
+etank_add_test(tank_window_test
+  SOURCES energy_window_test.cpp
+  LIBS etank_tank rapidcheck)
