@@ -9,6 +9,7 @@
 #include "io/error.hpp"
 #include "wrappers/extended_state.hpp"
 #include "wrappers/extended_termination.hpp"
+#include "wrappers/power_penalty.hpp"
 #include "wrappers/time_limit.hpp"
 
 namespace etank::stack {
@@ -55,6 +56,9 @@ std::unique_ptr<core::Env> make_env(const EnvConfig& config) {
     env = std::make_unique<wrappers::PeriodicForceField>(std::move(env), *config.periodic_force);
   }
   env = std::make_unique<wrappers::TimeLimit>(std::move(env), max_steps);
+  if (config.power_penalty_per_w != 0.0) {
+    env = std::make_unique<wrappers::PowerPenalty>(std::move(env), config.power_penalty_per_w);
+  }
   if (config.tank_mode == core::TankMode::extended_termination) {
     env = std::make_unique<wrappers::ExtendedTermination>(std::move(env));
   } else if (config.tank_mode == core::TankMode::extended_state) {
@@ -77,6 +81,7 @@ EnvConfig env_config_of(const config::TrainConfig& c, int max_episode_steps) {
   e.tank.refill_stop_j = c.tank.refill_stop_j;
   e.tank_ports = c.tank.ports;
   e.passivity_tolerance_j = c.env.passivity_tolerance_j;
+  e.power_penalty_per_w = c.env.power_penalty_per_w;
   e.max_episode_steps = max_episode_steps;
   try {
     if (c.env.force) e.force_field = wrappers::parse_force_field(*c.env.force);

@@ -29,6 +29,7 @@ struct EnvConfig {
   std::optional<wrappers::ForceFieldConfig> force_field;
   std::optional<wrappers::PeriodicForce> periodic_force;
   double passivity_tolerance_j = 1e-6;
+  double power_penalty_per_w = 0.0;  // λ of wrappers/power_penalty.hpp (reward − λ·Δe/T); 0 = not wrapped
   std::optional<int> max_episode_steps;  // time limit in agent steps (>= 1); the task's own when unset
   // Replaces the task's MJCF (a path relative to the assets directory, or absolute): model variants, tests.
   std::optional<std::filesystem::path> model_file;

@@ -6,6 +6,7 @@ add_library(etank_wrappers
   extended_state.cpp
   force_text.cpp
   force_field.cpp
-  periodic_force_field.cpp)
+  periodic_force_field.cpp
+  power_penalty.cpp)
 target_link_libraries(etank_wrappers PUBLIC etank_sim PRIVATE fmt::fmt etank_warnings)
 etank_library(etank_wrappers COMPONENT sim)
