@@ -21,6 +21,7 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("force", c.env.force);
   v.field("periodic_force", c.env.periodic_force);
   v.field("passivity_tolerance_j", c.env.passivity_tolerance_j);
+  v.field("power_penalty_per_w", c.env.power_penalty_per_w);
   v.section("tank");
   v.field("mode", c.tank.mode);
   v.field("initial_energy_j", c.tank.initial_energy_j);
@@ -80,6 +81,7 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("checkpoint_every_epochs", c.run.checkpoint_every_epochs);
   v.field("buffer_checkpoint", c.run.buffer_checkpoint);
   v.field("keep_evaluated_checkpoints", c.run.keep_evaluated_checkpoints);
+  v.field("energy_window_s", c.run.energy_window_s);
   v.done();
 }
 

@@ -47,6 +47,9 @@ struct EnvSection {
   std::optional<std::string> force;           // constant force field, `--force` syntax BODY:FX,FY,FZ[@STEP]
   std::optional<std::string> periodic_force;  // periodic force field, `--force-periodic` syntax BODY:FX,FY,FZ~HZ
   double passivity_tolerance_j = 1e-6;        // a step with a passivity residual above this is a violation
+  // λ [reward per W] of the soft energy limit: reward − λ·Δe/T, Δe the tank's booked outflow in the step
+  // (wrappers/power_penalty.hpp); 0 = none. Refused with Extended Termination (the reward has no lower bound).
+  double power_penalty_per_w = 0.0;
 };
 
 // Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max,
@@ -136,6 +139,9 @@ struct RunSection {
   int checkpoint_every_epochs = 1;
   bool buffer_checkpoint = true;              // save the replay buffer with the latest checkpoint
   bool keep_evaluated_checkpoints = false;    // also keep checkpoints/evaluated/epoch_N at every evaluation
+  // W [s] of progress.csv's max_window_energy: the most energy the tank let out over any W seconds of one
+  // training episode, in the epoch (the recharging tank's bound e_max + P_in·W is checked against it); 0 = off.
+  double energy_window_s = 0.0;
 };
 
 struct TrainConfig {

@@ -39,6 +39,13 @@ void validate(const TrainConfig& c) {
   if (c.env.name.empty()) range_error("env.name", "''", "must name an environment");
   if (!(std::isfinite(c.env.passivity_tolerance_j) && c.env.passivity_tolerance_j >= 0.0))
     range_error("env.passivity_tolerance_j", number_text(c.env.passivity_tolerance_j), "must be a finite number >= 0");
+  if (!(std::isfinite(c.env.power_penalty_per_w) && c.env.power_penalty_per_w >= 0.0))
+    range_error("env.power_penalty_per_w", number_text(c.env.power_penalty_per_w), "must be a finite number >= 0");
+  if (c.env.power_penalty_per_w > 0.0 && c.tank.mode == core::TankMode::extended_termination)
+    range_error("env.power_penalty_per_w", number_text(c.env.power_penalty_per_w),
+                "cannot train with tank.mode = extended_termination: the penalised reward has no lower bound");
+  if (!(std::isfinite(c.run.energy_window_s) && c.run.energy_window_s >= 0.0))
+    range_error("run.energy_window_s", number_text(c.run.energy_window_s), "must be a finite duration >= 0 s");
   if (!(std::isfinite(c.tank.threshold_j) && c.tank.threshold_j >= 0.0))
     range_error("tank.threshold_j", number_text(c.tank.threshold_j), "must be a finite number >= 0");
   if (!(std::isfinite(c.tank.initial_energy_j) && c.tank.initial_energy_j > c.tank.threshold_j))

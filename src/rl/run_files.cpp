@@ -22,7 +22,7 @@ std::vector<std::string> progress_columns(const std::vector<std::string>& port_n
       "epoch",          "env_steps",           "grad_steps", "wall_s",         "steps_per_s",
       "epoch_return",   "episodes",            "mean_episode_return",          "epoch_energy_spent",
       "mean_episode_energy", "max_episode_energy", "depletions", "alpha",      "actor_loss",
-      "critic_loss",    "eval_return",         "eval_success"};
+      "critic_loss",    "eval_return",         "eval_success",  "max_window_energy"};
   for (const auto& port : port_names) columns.push_back("epoch_energy_spent_" + port);
   return columns;
 }
@@ -35,7 +35,7 @@ std::string progress_row_text(const EpochRow& r) {
   row << r.epoch << r.env_steps << r.grad_steps << r.wall_s << r.steps_per_s << r.epoch_return << r.episodes
       << r.mean_episode_return << r.epoch_energy_spent_j << r.mean_episode_energy_j << r.max_episode_energy_j
       << r.depletions << r.alpha << r.actor_loss << r.critic_loss << r.eval_return
-      << r.eval_success;
+      << r.eval_success << r.max_window_energy_j;
   for (double spent_j : r.port_energy_spent_j) row << spent_j;
   std::string text = out.str();
   row.end_row();

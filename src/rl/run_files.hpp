@@ -37,6 +37,8 @@ inline constexpr const char* kPolicyFile = "policy.pt";
 //   eval_return                         mean deterministic return of the evaluation after this epoch
 //   eval_success                        fraction of its episodes with the task's "success" metric > 0 at any
 //                                       step (NaN: no evaluation, or a task without that metric)
+//   max_window_energy                   the most energy the tank let out over any run.energy_window_s seconds
+//                                       of a training episode, windows ending in the epoch [J] (NaN: off)
 struct EpochRow {
   int epoch = 0;
   long long env_steps = 0, grad_steps = 0;
@@ -50,6 +52,7 @@ struct EpochRow {
   double alpha = 0.0, actor_loss = 0.0, critic_loss = 0.0;
   double eval_return = 0.0;
   double eval_success = 0.0;
+  double max_window_energy_j = 0.0;
   std::vector<double> port_energy_spent_j;  // one per port, in the tank's port order
 };
 // The header for a tank with these named ports (none: the paper's tank).

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -23,6 +24,7 @@
 #include "rl/replay_buffer.hpp"
 #include "rl/run_files.hpp"
 #include "rl/torchscript.hpp"
+#include "tank/energy_window.hpp"
 
 namespace etank::rl {
 namespace fs = std::filesystem;
@@ -112,6 +114,7 @@ class Training {
   std::normal_distribution<double> action_noise_;
   std::vector<double> observation_, next_observation_, action_;
   std::vector<std::string> port_names_;
+  std::optional<tank::EnergyWindow> energy_window_;  // run.energy_window_s > 0 only
   Episode episode_;
   EpochStats epoch_;
   std::chrono::steady_clock::time_point epoch_start_;
@@ -133,6 +136,10 @@ Training::Training(const config::TrainConfig& config, const TrainOptions& option
       action_(env_->spec().action_size),
       port_names_(env_->spec().tank_port_names),
       tank_level_j_(config.tank.initial_energy_j) {
+  if (config.run.energy_window_s > 0.0) {
+    const double steps = std::round(config.run.energy_window_s / env_->spec().control_dt_s);
+    energy_window_.emplace(static_cast<std::size_t>(std::max(1.0, steps)));
+  }
   start_epoch_stats();
   state_.env_rng.seed(io::derive_seed(config.run.seed, 1));
   state_.sample_rng.seed(io::derive_seed(config.run.seed, 2));
@@ -280,11 +287,13 @@ void Training::start_episode() {
     summary_.exploration_resets += 1;
   }
   episode_ = Episode{true, false, 0, 0.0, 0.0, std::vector<double>(port_names_.size(), 0.0)};
+  if (energy_window_) energy_window_->reset();
   summary_.episodes_started += 1;
 }
 
 void Training::start_epoch_stats() {
   epoch_ = EpochStats(port_names_.size());
+  if (energy_window_) energy_window_->clear_max();
 }
 
 // Each port's share of this step: the increase of its cumulated ê since the previous step of the episode.
@@ -343,6 +352,7 @@ void Training::collect_step(int step_in_rollout) {
   episode_.energy_spent_j = result.info.energy_spent_j;
   epoch_.epoch_return += result.reward;
   epoch_.energy_spent_j += result.info.delta_e_j;
+  if (energy_window_) energy_window_->add(result.info.delta_e_j);
   book_port_energy(result.info.tank_port_spent_j);
   tank_level_j_ = result.info.tank_level_j;
   if (result.info.tank_depleted && !episode_.depleted) {
@@ -404,6 +414,7 @@ void Training::end_epoch() {
   epoch_.fill(row);
   row.eval_return = eval_return;
   row.eval_success = score.success_rate;
+  row.max_window_energy_j = energy_window_ ? energy_window_->max_j() : kNaN;
   progress_rows_.push_back(progress_row_text(row));
   write_keeping_last_checkpoint([&] { write_progress(options_.run_dir, progress_rows_, port_names_); });
 

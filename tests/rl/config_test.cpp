@@ -172,6 +172,18 @@ TEST(ConfigTest, TheEnvironmentIsPartOfTheRunConfig) {
   EXPECT_NE(error_of({"tank.max_energy_j=5"}).find("tank.max_energy_j"), std::string::npos);
 }
 
+TEST(ConfigTest, ThePowerPenaltyAndTheEnergyWindowReadBackAndAreChecked) {
+  const TrainConfig c = load_train_config(kPendulum, {"env.power_penalty_per_w=0.05", "run.energy_window_s=2"});
+  const TrainConfig back = parse_train_config(to_yaml(c), "resolved");
+  EXPECT_DOUBLE_EQ(back.env.power_penalty_per_w, 0.05);
+  EXPECT_DOUBLE_EQ(back.run.energy_window_s, 2.0);
+  EXPECT_EQ(load_train_config(kPendulum).env.power_penalty_per_w, 0.0);
+  EXPECT_NE(error_of({"env.power_penalty_per_w=-1"}).find("env.power_penalty_per_w"), std::string::npos);
+  EXPECT_NE(error_of({"run.energy_window_s=-1"}).find("run.energy_window_s"), std::string::npos);
+  const std::string with_termination = error_of({"env.power_penalty_per_w=0.1", "tank.mode=extended_termination"});
+  EXPECT_NE(with_termination.find("no lower bound"), std::string::npos) << with_termination;
+}
+
 TEST(ConfigTest, TankPortsReadAsAListOrTheFlagsTextAndReadBack) {
   const TrainConfig listed = load_train_config(
       kDoor, {"tank.ports=[{name: arm, dofs: 7, power_limit_w: 50}, {name: gripper, dofs: 2}]"});

@@ -81,6 +81,40 @@ TEST_F(TrainerTest, ScheduleAndOutputs) {
     EXPECT_TRUE(fs::exists(root_ / "s" / file)) << file;
 }
 
+// run.energy_window_s: the toy spends 0.01·|a| J a step, so 5-step windows (0.1 s at 0.02 s) hold at most 0.05 J;
+// a window longer than any episode holds a whole episode, at least the largest ê of those that ended.
+TEST_F(TrainerTest, TheLargestWindowEnergyIsLoggedPerEpochWhenAWindowIsSet) {
+  config::TrainConfig config = testing_support::toy_train_config(2);
+  run(config, "off");
+  const io::CsvTable off = progress("off");
+  for (const auto& row : off.rows) {
+    EXPECT_TRUE(std::isnan(std::stod(row[off.column("max_window_energy")])));
+  }
+  config.run.energy_window_s = 0.1;
+  run(config, "short");
+  const io::CsvTable short_windows = progress("short");
+  for (const auto& row : short_windows.rows) {
+    const double window_j = std::stod(row[short_windows.column("max_window_energy")]);
+    EXPECT_GT(window_j, 0.0);
+    EXPECT_LE(window_j, 0.05 + 1e-12);
+  }
+  config.run.energy_window_s = 1000.0;
+  run(config, "long");
+  const io::CsvTable long_windows = progress("long");
+  bool longer_somewhere = false;  // the same seed, the same steps: only the window differs
+  for (std::size_t r = 0; r < long_windows.rows.size(); ++r) {
+    const double window_j = std::stod(long_windows.rows[r][long_windows.column("max_window_energy")]);
+    const double episode_j = std::stod(long_windows.rows[r][long_windows.column("max_episode_energy")]);
+    const double short_j = std::stod(short_windows.rows[r][short_windows.column("max_window_energy")]);
+    if (!std::isnan(episode_j)) {
+      EXPECT_GE(window_j, episode_j - 1e-12);
+    }
+    EXPECT_GE(window_j, short_j);
+    longer_somewhere = longer_somewhere || window_j > short_j;
+  }
+  EXPECT_TRUE(longer_somewhere);
+}
+
 TEST_F(TrainerTest, ATankWithPortsLogsEachPortsEnergyPerEpoch) {
   TrainOptions options;
   options.run_dir = root_ / "ported";
@@ -88,20 +122,20 @@ TEST_F(TrainerTest, ATankWithPortsLogsEachPortsEnergyPerEpoch) {
   options.make_env = [](int steps) { return std::make_unique<testing_support::ToyEnv>(steps, /*ported=*/true); };
   train(testing_support::toy_train_config(2), options);
   const io::CsvTable table = progress("ported");
-  ASSERT_EQ(table.header.size(), 19u);
-  EXPECT_EQ(table.header[17], "epoch_energy_spent_push");
-  EXPECT_EQ(table.header[18], "epoch_energy_spent_pull");
+  ASSERT_EQ(table.header.size(), 20u);
+  EXPECT_EQ(table.header[18], "epoch_energy_spent_push");
+  EXPECT_EQ(table.header[19], "epoch_energy_spent_pull");
   ASSERT_EQ(table.rows.size(), 2u);
   for (const auto& row : table.rows) {
-    const double push = std::stod(row[17]), pull = std::stod(row[18]);
+    const double push = std::stod(row[18]), pull = std::stod(row[19]);
     // Exploration moves both ways, so both ports spend; together they are the epoch's energy.
     EXPECT_GT(push, 0.0);
     EXPECT_GT(pull, 0.0);
     EXPECT_NEAR(push + pull, std::stod(row[table.column("epoch_energy_spent")]), 1e-12);
   }
-  // The paper's single tank keeps the header it had.
+  // The paper's single tank has no port columns.
   run(testing_support::toy_train_config(1), "plain");
-  EXPECT_EQ(progress("plain").header.size(), 17u);
+  EXPECT_EQ(progress("plain").header.size(), 18u);
 }
 
 TEST_F(TrainerTest, InterleavedUpdatesSpreadOverTheRollout) {
