@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
 #include "cli/validators.hpp"
+#include "config/train_config.hpp"
 #include "experiments/policy_factory.hpp"
 #include "experiments/rollout.hpp"
 #include "experiments/rollout_files.hpp"
@@ -39,6 +41,7 @@ struct EvaluateOptions {
   std::string out;
   bool log_steps = false;
   bool overwrite = false;
+  bool env_from_run = false;
   std::optional<std::string> video;
   int video_episodes = 1;
   std::string video_size = "640x480";
@@ -71,7 +74,32 @@ nlohmann::json arguments_json(const EvaluateOptions& o) {
   json["seed"] = o.seed;
   json["out"] = o.out;
   json["log_steps"] = o.log_steps;
+  json["env_from_run"] = o.env_from_run;
   return json;
+}
+
+bool is_environment_flag(const std::string& name) {
+  for (const char* prefix : {"--env", "--tank", "--force", "--passivity"})
+    if (name.starts_with(prefix) && name != "--env-from-run") return true;
+  return false;
+}
+
+// --env-from-run: the environment the policy's training run trained in (its config.yaml: task, tank and its
+// ports, force fields, power penalty, episode length of its evaluations), Extended State included: a policy
+// trained with the tank level in its observation needs it there in inference too.
+stack::EnvConfig environment_of(const EvaluateOptions& o, const CLI::App& command) {
+  if (!o.env_from_run) return to_env_config(o.env);
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->count() > 0 && is_environment_flag(option->get_name()))
+      throw UserError(fmt::format("--env-from-run takes the environment from the run's config.yaml: {} conflicts "
+                                  "with it", option->get_name()));
+  }
+  const std::filesystem::path file = std::filesystem::path(o.policy) / "config.yaml";
+  if (!std::filesystem::exists(file))
+    throw UserError(fmt::format("--env-from-run: --policy {} is not a training run directory (no config.yaml)",
+                                o.policy));
+  const config::TrainConfig run = config::load_train_config(file.string());
+  return stack::env_config_of(run, run.evaluation.episode_steps);
 }
 
 // A one-line bar redrawn in place on a terminal; one plain line per episode otherwise (logs, pipes).
@@ -97,14 +125,14 @@ std::function<void(const experiments::EpisodeRecord&, int)> progress_reporter(bo
   };
 }
 
-void run_evaluate(const EvaluateOptions& o) {
+void run_evaluate(const EvaluateOptions& o, const CLI::App& command) {
   if (o.episodes < 1) throw UserError(fmt::format("--episodes {} must be at least 1", o.episodes));
   // Everything that can be refused is checked before the output directory is touched.
-  const stack::EnvConfig config = to_env_config(o.env);
+  const stack::EnvConfig config = environment_of(o, command);
   std::unique_ptr<core::Env> env = stack::make_env(config);
   std::unique_ptr<core::Policy> policy = experiments::make_policy(o.policy, env->spec(), o.seed);
   std::optional<experiments::RolloutVideo> video;
-  if (const auto options = video_options(o)) video.emplace(*env, *options, experiments::VideoLabels{o.policy, o.env.tank_mode});
+  if (const auto options = video_options(o)) video.emplace(*env, *options, experiments::VideoLabels{o.policy, std::string(core::to_string(config.tank_mode))});
   io::StagedOutputDir out(o.out, o.overwrite);
 
   // Written as the episodes run; a failed write (a full disk) is seen at the next episode's end, where stopping
@@ -150,7 +178,7 @@ void run_evaluate(const EvaluateOptions& o) {
                                                max_spent_j, summary["depletions"].get<int>())
                                  : fmt::format("task energy e* (max energy spent) {:.4f} J", max_spent_j);
   fmt::print("{} episodes of '{}' on {} (tank {}): mean return {:.4f}, {}, max passivity residual {:.3g} J → {}\n",
-             o.episodes, o.policy, o.env.env, o.env.tank_mode, summary["mean_return"].get<double>(), energy,
+             o.episodes, o.policy, config.name, core::to_string(config.tank_mode), summary["mean_return"].get<double>(), energy,
              experiments::summarize(result).max_passivity_residual_j, o.out);
   if (video) {
     fmt::print("video: {} episode(s), {} frames at {:.4g} frames/s, camera {} → {}\n", o.video_episodes,
@@ -174,6 +202,9 @@ void add_evaluate_command(CLI::App& app) {
       ->check(seed_value());
   cmd->add_option("--out", o->out, "Results directory (written atomically)")->required();
   cmd->add_flag("--log-steps", o->log_steps, "Also write steps.csv, one row per agent step");
+  cmd->add_flag("--env-from-run", o->env_from_run,
+                "The environment the --policy run trained in (its config.yaml: task, tank, ports, force fields, "
+                "penalty), instead of the environment flags");
   cmd->add_flag("--overwrite", o->overwrite, "Replace an existing results directory (and video)");
   auto* video = cmd->add_option("--video", o->video,
                                 "Also film the first episodes: FILE.mp4 (H.264) or FILE.gif, with the tank gauge");
@@ -188,7 +219,7 @@ void add_evaluate_command(CLI::App& app) {
       ->needs(video);
   cmd->add_option("--camera", o->camera, "A camera of the model, or 'free' (default: the model's first camera)")
       ->needs(video);
-  cmd->callback([o] { run_evaluate(*o); });
+  cmd->callback([o, cmd] { run_evaluate(*o, *cmd); });
 }
 
 }  // namespace etank::cli
