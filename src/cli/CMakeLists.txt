@@ -6,6 +6,7 @@ set(ETANK_CLI_SOURCES
   bench_command.cpp
   reproduce_pendulum_command.cpp
   reproduce_door_command.cpp
+  reproduce_budget_command.cpp
   task_energy_command.cpp
   evaluate_command.cpp
   film_command.cpp
@@ -20,7 +21,7 @@ add_executable(etank ${ETANK_CLI_SOURCES})
 target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
 # On the one file that needs them: an absolute path on every file's command line would make each a ccache miss
 # in another checkout (CI's clean clone).
-set_source_files_properties(reproduce_pendulum_command.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(reproduce_pendulum_command.cpp reproduce_budget_command.cpp PROPERTIES COMPILE_DEFINITIONS
   "ETANK_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\";ETANK_INSTALLED_CONFIGS_FROM_BIN=\"${ETANK_BIN_TO_DATA}/configs\"")
 target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
 # `etank train` needs the libtorch learner.

@@ -8,6 +8,7 @@ void add_tank_command(CLI::App& app);       // tank_command.cpp
 void add_bench_command(CLI::App& app);      // bench_command.cpp
 void add_reproduce_pendulum_command(CLI::App& reproduce);  // reproduce_pendulum_command.cpp
 void add_reproduce_door_command(CLI::App& reproduce);      // reproduce_door_command.cpp
+void add_reproduce_budget_command(CLI::App& reproduce);    // reproduce_budget_command.cpp
 void add_task_energy_command(CLI::App& app);  // task_energy_command.cpp
 void add_evaluate_command(CLI::App& app);   // evaluate_command.cpp
 void add_film_command(CLI::App& app);       // film_command.cpp

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   reproduce->require_subcommand(1);
   etank::cli::add_reproduce_pendulum_command(*reproduce);
   etank::cli::add_reproduce_door_command(*reproduce);
+  etank::cli::add_reproduce_budget_command(*reproduce);
   etank::cli::add_sweep_command(app);
   etank::cli::add_status_command(app);
   etank::cli::add_report_command(app);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "experiments/budget_report.hpp"
 #include "experiments/pendulum_report.hpp"
 #include "experiments/pendulum_study.hpp"
 #include "experiments/study_identity.hpp"
@@ -22,8 +23,11 @@ void run(const std::string& dir) {
     experiments::write_pendulum_report(experiments::pendulum_study_from_dir(dir));
   } else if (kind == "sweep") {
     experiments::write_sweep_report(dir);
+  } else if (kind == "budget") {
+    experiments::write_budget_report(experiments::budget_study_from_dir(dir));
   } else {
-    throw UserError(fmt::format("{}/study.json names study '{}': not one etank reports (pendulum, sweep)", dir, kind));
+    throw UserError(
+        fmt::format("{}/study.json names study '{}': not one etank reports (pendulum, sweep, budget)", dir, kind));
   }
   fmt::print("summary: {}/summary.md\n", dir);
 }

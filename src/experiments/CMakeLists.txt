@@ -18,9 +18,12 @@ add_library(etank_experiments
   pendulum_study.cpp
   pendulum_profiles.cpp
   pendulum_claims.cpp
+  budget_profiles.cpp
+  budget_study.cpp
+  budget_report.cpp
   plot.cpp
   steps_plot.cpp)
-target_link_libraries(etank_experiments PUBLIC etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
+target_link_libraries(etank_experiments PUBLIC etank_tank etank_io etank_runtime fmt::fmt nlohmann_json::nlohmann_json PRIVATE etank_warnings)
 # Rollouts, policies by name and the Door study (Fig. 5) need the simulator.
 if(TARGET etank_sim)
   target_sources(etank_experiments PRIVATE rollout.cpp rollout_files.cpp policy_factory.cpp)

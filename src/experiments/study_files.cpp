@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include <fstream>
@@ -120,6 +121,28 @@ double read_recommended_initial_energy(const fs::path& task_energy_dir) {
   } catch (const json::exception& e) {
     throw UserError(path.string() + ": " + e.what());
   }
+}
+
+MeasuredGait read_measured_gait(const fs::path& evaluation_dir, double control_dt_s) {
+  const fs::path path = evaluation_dir / "summary.json";
+  std::ifstream in(path);
+  if (!in) throw UserError("cannot read " + path.string() + " (did φ∞'s evaluation run?)");
+  MeasuredGait gait;
+  try {
+    const json j = json::parse(in);
+    const double energy_j = j.at("mean_energy_spent_j").get<double>(), steps = j.at("mean_steps").get<double>();
+    gait.mean_outflow_power_w = energy_j / (steps * control_dt_s);
+    const json& metrics = j.at("metrics");
+    if (!metrics.contains("mean_forward_velocity_m_s"))
+      throw UserError(path.string() + ": the task has no forward_velocity_m_s metric to measure a speed with");
+    gait.mean_forward_velocity_m_s = metrics.at("mean_forward_velocity_m_s").get<double>();
+  } catch (const json::exception& e) {
+    throw UserError(path.string() + " is not an evaluation's summary: " + e.what());
+  }
+  if (!(std::isfinite(gait.mean_outflow_power_w) && gait.mean_outflow_power_w > 0.0))
+    throw UserError(fmt::format("{}: φ∞'s mean outflow power is {} W; a budget relative to it needs a power > 0",
+                                path.string(), gait.mean_outflow_power_w));
+  return gait;
 }
 
 }  // namespace etank::experiments

@@ -53,6 +53,17 @@ inline constexpr const char* kRecommendedInitialEnergyKey = "recommended_initial
 // task_energy.json's recommended e0 [J] (e* with the study's margin), as `etank task-energy --out DIR` wrote it.
 double read_recommended_initial_energy(const std::filesystem::path& task_energy_dir);
 
+// What the energy-budget study's φ_P and φ_λ runs read from φ∞'s evaluation (`etank evaluate --out DIR`,
+// DIR/summary.json): its mean outflow power P∞ = mean ê per episode / (mean steps × control period) [W] and
+// its mean forward speed v∞ (the task's forward_velocity_m_s metric) [m/s].
+struct MeasuredGait {
+  double mean_outflow_power_w = 0.0;
+  double mean_forward_velocity_m_s = 0.0;
+};
+// Throws UserError naming the file when it is missing, is not an evaluation's summary, the task has no
+// forward_velocity_m_s metric, or the power is not a finite number > 0.
+MeasuredGait read_measured_gait(const std::filesystem::path& evaluation_dir, double control_dt_s);
+
 std::string this_host();
 
 }  // namespace etank::experiments

@@ -17,3 +17,6 @@ etank_add_test(study_plan_test
 etank_add_test(pendulum_claims_test
   SOURCES pendulum_claims_test.cpp
   LIBS etank_experiments)
+etank_add_test(budget_plan_test
+  SOURCES budget_plan_test.cpp
+  LIBS etank_experiments)
