@@ -84,6 +84,7 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
   if (shaped_gate_) check_shaped_gate_actuators();
   observation_.resize(spec_.observation_size);
   metrics_.resize(spec_.metric_names.size());
+  write_check_.resize(std::max(observation_.size(), metrics_.size()) + kWriteGuard);
 }
 
 int MujocoEnv::body_id(std::string_view name) const { return require_id(*model_, mjOBJ_BODY, name); }
@@ -115,6 +116,7 @@ core::ResetResult MujocoEnv::reset(std::optional<std::uint64_t> seed) {
   storage_j_ = mechanical_energy_j() + tank_.level_change_j();
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   std::fill(tau_mean_.begin(), tau_mean_.end(), 0.0);
+  check_task_writes();
   observe(*data_, observation_);
   require_finite_outputs(spec_.name, data_->time, observation_, 0.0);
   core::ResetResult result;

@@ -18,6 +18,11 @@
 // gripper): each port books its slice of the joints, all share one level, and StepInfo reports each port's ê. A task (envs/pendulum.cpp, envs/door.cpp) only says what is special to it:
 // its spec, reset distribution, observation, reward, metrics and termination.
 //
+// A task's declared sizes are checked against what it writes at every reset(): observe must write exactly
+// TaskSpec::observation_size values and compute_metrics one per metric name, no fewer (a component left
+// unwritten) and no more (past the end: caught by a guard after the buffer); otherwise reset() throws UserError
+// naming the task, the method and the counts. (Costs one extra observe and compute_metrics per reset.)
+//
 // Actuator requirements (checked at construction, UserError otherwise): every actuator drives one hinge or
 // slide joint directly (joint transmission), has no activation dynamics and no bias term, so that zero
 // control means zero torque (what the gate relies on) and qfrc_actuator is held constant over the substep.
@@ -131,6 +136,7 @@ class MujocoEnv : public core::Env {
   [[noreturn, gnu::cold]] void refuse_tank_fault(std::string_view call, tank::TickStatus status, TankInput first,
                                                  TankInput second) const;
   void check_shaped_gate_actuators() const;
+  void check_task_writes();  // observe and compute_metrics against the spec's sizes (mujoco_env_checks.cpp)
   void integrate_substep();  // leaves MuJoCo's position/velocity stages computed for the new state
   double substep_port_work_j() const;
   void save_substep_start();
@@ -171,6 +177,8 @@ class MujocoEnv : public core::Env {
   std::vector<double> qdot_;
   std::vector<double> observation_;
   std::vector<double> metrics_;
+  static constexpr std::size_t kWriteGuard = 16;  // entries after a declared size that must stay untouched
+  std::vector<double> write_check_;  // larger of the two sizes + a guard: what a task writes, checked at reset
   double substep_delta_e_j_ = 0.0;
   double substep_port_work_j_ = 0.0;
 };

@@ -6,12 +6,42 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <string>
 
 #include "io/error.hpp"
 #include "sim/mujoco_env.hpp"
 
 namespace etank::sim {
 namespace {
+
+// A NaN with a payload no arithmetic produces: an entry still holding it was not written.
+constexpr std::uint64_t kUnwrittenBits = 0x7ff8'e7a4'c0de'0001ULL;
+
+bool unwritten(double value) { return std::bit_cast<std::uint64_t>(value) == kUnwrittenBits; }
+
+// Runs `write` on the first `declared` entries of `buffer` (prefilled with the marker) and names the first
+// shortfall or overrun.
+template <typename Write>
+void check_writes(std::span<double> buffer, std::size_t declared, const std::string& task, const char* method,
+                  const char* what, Write write) {
+  std::fill(buffer.begin(), buffer.end(), std::bit_cast<double>(kUnwrittenBits));
+  write(buffer.first(declared));
+  const auto first_unwritten = std::find_if(buffer.begin(), buffer.begin() + declared, unwritten);
+  if (first_unwritten != buffer.begin() + declared) {
+    throw UserError(fmt::format("task '{}': {} left {} {} unwritten; its TaskSpec declares {} (fix the spec or the "
+                                "method)",
+                                task, method, what, first_unwritten - buffer.begin(), declared));
+  }
+  const auto overrun = std::find_if_not(buffer.begin() + declared, buffer.end(), unwritten);
+  if (overrun != buffer.end()) {
+    throw UserError(fmt::format("task '{}': {} wrote {} {}, past the {} its TaskSpec declares (fix the spec or the "
+                                "method)",
+                                task, method, what, overrun - buffer.begin(), declared));
+  }
+}
 
 const char* actuator_name(const mjModel& model, int actuator) {
   const char* name = mj_id2name(&model, mjOBJ_ACTUATOR, actuator);
@@ -110,6 +140,15 @@ void MujocoEnv::check_tank_ports(const std::vector<tank::TankPort>& ports, const
     throw UserError(fmt::format("tank ports: the joint groups of environment '{}' cover {} of its {} actuated joints",
                                 env, next, accounted_dofs_.size()));
   }
+}
+
+// A spec that disagrees with its methods would hand a learner garbage (an unwritten component) or overwrite
+// memory (a component past the end); checked at every reset, where a step's cost does not matter.
+void MujocoEnv::check_task_writes() {
+  check_writes(write_check_, observation_.size(), spec_.name, "observe", "observation component",
+               [&](std::span<double> out) { observe(*data_, out); });
+  check_writes(write_check_, metrics_.size(), spec_.name, "compute_metrics", "metric",
+               [&](std::span<double> out) { compute_metrics(*data_, out); });
 }
 
 // A scaling gate needs the torque as a linear function of the control: a fixed gain (motors).
