@@ -11,6 +11,7 @@ set(ETANK_CLI_SOURCES
   film_command.cpp
   plot_command.cpp
   env_options.cpp
+  plugin_options.cpp
   launcher_options.cpp
   status_command.cpp
   report_command.cpp
@@ -22,7 +23,7 @@ target_compile_definitions(etank PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
 # in another checkout (CI's clean clone).
 set_source_files_properties(reproduce_pendulum_command.cpp PROPERTIES COMPILE_DEFINITIONS
   "ETANK_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/configs\";ETANK_INSTALLED_CONFIGS_FROM_BIN=\"${ETANK_BIN_TO_DATA}/configs\"")
-target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
+target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_envs etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
 # `etank train` needs the libtorch learner.
 if(TARGET etank_rl)
   target_sources(etank PRIVATE train_command.cpp bench_learner_command.cpp replay_evaluations_command.cpp)

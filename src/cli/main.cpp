@@ -5,8 +5,11 @@
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/plugin_options.hpp"
 #include "io/error.hpp"
 #include "runtime/interrupt.hpp"
 #include "runtime/process.hpp"
@@ -35,9 +38,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "etank: internal error: %s\n", error.what());
     return 3;
   }
+  // Before the command line is parsed: the plugins' tasks must be --env names for the commands' help and checks.
+  const std::vector<std::string> plugins = etank::cli::requested_plugins(argc, argv);
+  try {
+    etank::cli::load_plugins(plugins);
+    etank::cli::export_plugins(plugins);
+  } catch (const etank::UserError& error) {
+    std::fprintf(stderr, "etank: error: %s\n", error.what());
+    return 2;
+  }
   CLI::App app{"etank — virtual energy tanks for passive reinforcement learning in robotics"};
   app.set_version_flag("--version", std::string("etank ") + ETANK_VERSION);
   app.require_subcommand(1);
+  std::vector<std::string> parsed_plugins;  // loaded above; declared so the parser accepts and documents the flag
+  etank::cli::add_plugin_option(app, parsed_plugins);
   etank::cli::add_tank_command(app);
   etank::cli::add_bench_command(app);
   etank::cli::add_task_energy_command(app);

@@ -42,3 +42,15 @@ etank_add_test(every_task_test
   LIBS etank_stack)
 target_compile_definitions(every_task_test PRIVATE ${plugin_paths})
 add_dependencies(every_task_test reacher_task_plugin)
+etank_add_test(plugin_cli_test
+  SOURCES plugin_cli_test.cpp
+  LIBS etank_io)
+target_compile_definitions(plugin_cli_test PRIVATE ${plugin_paths})
+add_dependencies(plugin_cli_test etank reacher_task_plugin)
+if(TARGET etank_rl)
+  etank_add_test(plugin_train_cli_test
+    SOURCES plugin_train_cli_test.cpp
+    LIBS etank_io)
+  target_compile_definitions(plugin_train_cli_test PRIVATE ${plugin_paths})
+  add_dependencies(plugin_train_cli_test etank reacher_task_plugin)
+endif()
