@@ -29,7 +29,8 @@ set(ETANK_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/etank)
 set(ETANK_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/etank)
 
 # NO_EXTRAS: no link-time optimisation of thin bindings (its serial LTRANS link cost more CI time than it saves).
-pybind11_add_module(etank_python MODULE NO_EXTRAS etank_module.cpp bindings.cpp tank_bindings.cpp env_bindings.cpp)
+pybind11_add_module(etank_python MODULE NO_EXTRAS etank_module.cpp bindings.cpp tank_bindings.cpp env_bindings.cpp
+  task_bindings.cpp)
 set_target_properties(etank_python PROPERTIES OUTPUT_NAME _etank LIBRARY_OUTPUT_DIRECTORY ${ETANK_PYTHON_PACKAGE_DIR})
 target_compile_definitions(etank_python PRIVATE ETANK_VERSION="${PROJECT_VERSION}")
 # runtime::initialize_process() compiled into the module without torch: the module must not load Debian's
@@ -42,7 +43,7 @@ file(RELATIVE_PATH etank_python_to_lib "/${ETANK_INSTALL_PYTHONDIR}" "/${CMAKE_I
 set_target_properties(etank_python PROPERTIES INSTALL_RPATH "$ORIGIN/${etank_python_to_lib}")
 
 # The Python sources, copied next to the module at build time.
-set(etank_python_sources __init__.py envs.py passivize.py)
+set(etank_python_sources __init__.py envs.py passivize.py tasks.py)
 foreach(source IN LISTS etank_python_sources)
   add_custom_command(TARGET etank_python POST_BUILD
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/etank/${source}
@@ -64,7 +65,7 @@ if(ETANK_BUILD_TESTS)
   function(etank_add_python_test name test_file python_path)
     add_test(NAME ${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${test_file})
     set_tests_properties(${name} PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1;ETANK_ASSETS=${ETANK_ASSET_DIR};ETANK_BINARY=$<TARGET_FILE:etank>")
+      ENVIRONMENT "PYTHONPATH=${python_path};PYTHONDONTWRITEBYTECODE=1;ETANK_ASSETS=${ETANK_ASSET_DIR};ETANK_BINARY=$<TARGET_FILE:etank>;ETANK_TEST_REACHER_PLUGIN=$<TARGET_FILE:reacher_task_plugin>")
   endfunction()
   set(etank_python_path ${CMAKE_BINARY_DIR}/python)
   set(gymnasium_flavours standin)

@@ -42,5 +42,6 @@ std::vector<tank::TankPort> tank_ports_of(const py::handle& ports);
 
 void bind_tanks(py::module_& m);  // EnergyTank, MultiPortTank, UpdateRule, TaskEnergyEstimator (tank_bindings.cpp)
 void bind_envs(py::module_& m);   // Env, make_env, env_names, tank_modes, asset_directory (env_bindings.cpp)
+void bind_tasks(py::module_& m);  // register_task (Python callbacks), load_plugin (task_bindings.cpp)
 
 }  // namespace etank::python

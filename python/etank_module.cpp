@@ -44,6 +44,7 @@ PYBIND11_MODULE(_etank, m) {
 
   python::bind_tanks(m);
   python::bind_envs(m);
+  python::bind_tasks(m);
 
   m.attr("__version__") = ETANK_VERSION;
 }

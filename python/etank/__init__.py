@@ -19,6 +19,9 @@
 
     policy = etank.Passivized(my_torque_policy, initial_energy_j=2.0)   # gates torques from joint positions
 
+    etank.register_task("mine", "robot.xml", observation_size=8, observe=f, reward=g)   # your MJCF, Python reward
+    etank.load_plugin("libmy_task.so")                                                 # a C++ task plugin
+
 The same C++ code as the `etank` CLI runs underneath: an episode's energy books are the CLI's to the last bit.
 Bad arguments raise ValueError. Without gymnasium, etank.make's environments keep the same API on a class of
 their own (spaces with shape, dtype, bounds, sample and contains; np_random seeded as Gymnasium seeds it).
@@ -39,6 +42,7 @@ from ._etank import (  # noqa: F401  (the public names)
 )
 from .envs import Env, gymnasium_id, make, register_gymnasium_ids  # noqa: F401
 from .passivize import Passivized  # noqa: F401
+from .tasks import load_plugin, register_task  # noqa: F401
 
 initialize_process()
 register_gymnasium_ids()  # after the handlers: it reads each task's time limit from its model
@@ -54,7 +58,9 @@ __all__ = [
     "gymnasium_id",
     "initial_energy_above",
     "initialize_process",
+    "load_plugin",
     "make",
     "register_gymnasium_ids",
+    "register_task",
     "tank_modes",
 ]

@@ -1,5 +1,5 @@
 """Gymnasium's environment checker (gymnasium.utils.env_checker.check_env, 1.2.x), replicated check by check on
-every task of etank's list: the spaces, reset's return and seeding, step's return and determinism, the render
+every task of etank's list (a task with Python callbacks too, custom_tasks.py): the spaces, reset's return and seeding, step's return and determinism, the render
 modes and frames, close, and no deprecated API. Gymnasium is not a Debian package, so CI runs these on whatever
 is importable: etank's own class without gymnasium, the stand-in in gymnasium_standin/ (CTest's *.standin
 variants), or a real Gymnasium (ETANK_GYMNASIUM_SOURCES, or one installed)."""
@@ -10,6 +10,7 @@ import warnings
 import numpy as np
 import pytest
 
+import custom_tasks  # noqa: F401  (registers a task with Python callbacks: held to the same checks)
 import etank
 
 try:
