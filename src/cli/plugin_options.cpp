@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <string_view>
 
 #include "envs/task_plugin.hpp"
@@ -53,6 +54,7 @@ void export_plugins(const std::vector<std::string>& paths) {
     const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
     listed += (listed.empty() ? "" : ":") + absolute;
   }
+  // main owns the process and calls this before any command runs, so nothing reads the environment meanwhile.
   setenv(kEnvironmentVariable, listed.c_str(), 1);
 }
 

@@ -11,7 +11,8 @@
 //   }
 //
 // The entry point gets a staging registry: its tasks join the process's (task_registry()) only if all of them
-// are new, so a refused plugin adds nothing. See examples/custom_task/.
+// are new, so a refused plugin adds nothing — register into it, not through register_task() or a static
+// initialiser, which would bypass that and the plugin's name in messages. See examples/custom_task/.
 #include <filesystem>
 #include <vector>
 
