@@ -10,6 +10,7 @@ import pytest
 gymnasium = pytest.importorskip("gymnasium")
 
 import etank  # noqa: E402  (after gymnasium: etank registers its ids when gymnasium is importable)
+import custom_tasks  # noqa: E402  (a task with Python callbacks: registered by id like the built-in ones)
 
 TASKS = etank.env_names()
 REAL_GYMNASIUM = not getattr(gymnasium, "STANDIN", False)
@@ -34,6 +35,17 @@ def test_every_task_is_registered_with_its_own_time_limit(task):
     assert spec.entry_point == "etank.envs:make_registered" and spec.kwargs == {"name": task}
     assert spec.max_episode_steps == etank.make(task).max_episode_steps >= 1
     assert [i for i in gymnasium.registry if i.startswith("etank/")] == [etank.gymnasium_id(t) for t in TASKS]
+
+
+def test_a_task_with_python_callbacks_is_made_by_id_with_etanks_keywords():
+    env = gymnasium.make("etank/PyReacher-v0", tank_mode="inference", initial_energy_j=0.05)
+    obs, _ = env.reset(seed=0)
+    assert obs.shape == (8,) and env.spec.max_episode_steps == 200
+    depleted = False
+    for _ in range(100):
+        obs, reward, terminated, truncated, info = env.step(np.ones(2))
+        depleted = depleted or info["tank_depleted"]
+    assert depleted and 0.0 < reward <= 1.0
 
 
 def test_ids_are_the_task_names_in_camel_case():
