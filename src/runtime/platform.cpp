@@ -55,7 +55,9 @@ nlohmann::json describe_platform() {
           {"environment",
            {{"OPENBLAS_CORETYPE", environment_variable("OPENBLAS_CORETYPE")},
             {"OPENBLAS_L2_SIZE", environment_variable("OPENBLAS_L2_SIZE")},
-            {"OPENBLAS_NUM_THREADS", environment_variable("OPENBLAS_NUM_THREADS")}}}};
+            {"OPENBLAS_NUM_THREADS", environment_variable("OPENBLAS_NUM_THREADS")},
+            // the task plugins loaded (the CLI exports its --plugin paths here): where a task outside etank came from
+            {"ETANK_PLUGINS", environment_variable("ETANK_PLUGINS")}}}};
 }
 
 std::string platform_summary_line() {

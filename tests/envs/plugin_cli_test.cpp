@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "../cli/cli_runner.hpp"
@@ -43,6 +44,10 @@ TEST_F(PluginCli, EvaluateRunsThePluginsTask) {
   const io::CsvTable episodes = io::read_csv((root_ / "eval" / "episodes.csv").string());
   EXPECT_EQ(episodes.rows.size(), 2u);
   EXPECT_NO_THROW(episodes.column("mean_distance_m"));
+  // The result says where its task came from.
+  std::ifstream summary(root_ / "eval" / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"ETANK_PLUGINS\": \"" + kPlugin + "\""), std::string::npos) << text;
 }
 
 TEST_F(PluginCli, ThePluginFlagIsAcceptedAfterTheSubcommandAndTaskEnergyRuns) {
