@@ -132,3 +132,18 @@ def test_the_example_plugin_loads_into_python():
     assert etank.load_plugin(os.environ["ETANK_TEST_REACHER_PLUGIN"]) == ["reacher"]
     obs, _ = etank.make("reacher").reset(seed=1)
     assert obs.shape == (8,)
+
+
+def test_the_python_example_runs_as_documented():
+    """examples/python/custom_task.py in a process of its own (its task name is its own): the gated episode runs
+    the tank empty."""
+    import subprocess
+    import sys
+
+    example = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python", "custom_task.py")
+    result = subprocess.run([sys.executable, example, "--sac-steps", "200"], capture_output=True, text=True,
+                            timeout=300)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("1. tank off: return ") and "e* = " in lines[0]
+    assert lines[1].startswith("2. gated at e0 = e*/2: ") and lines[1].endswith("depleted: True")
