@@ -64,7 +64,7 @@ void add_reproduce_budget_command(CLI::App& reproduce) {
       "budget", "Energy budgets on the Cheetah: φ∞, the recharging tank φ_P and the power penalty φ_λ compared");
   auto o = std::make_shared<ReproduceBudgetOptions>();
   cmd->add_option("--profile", o->profile,
-                  "quick (about 2 core-hours), full (1M steps per run: hours each, for --launcher slurm) or smoke")
+                  "quick (about a core-hour), full (1M steps per run: hours each, for --launcher slurm) or smoke")
       ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "Comma-separated seeds (default: the profile's, two)");
   cmd->add_option("--config", o->config, "Training config (default: configs/cheetah.yaml)");

@@ -9,12 +9,13 @@ BudgetProfile budget_profile(const std::string& name) {
   // four penalties, three seeds — hours per run: for `--launcher slurm`.
   if (name == "full") return {"full", {}, {0.25, 0.5, 0.75, 1.0}, {0.25, 0.5, 1.0, 2.0}, 2.0, 5.0, 10, "0,1,2"};
   if (name == "quick") {
-    // Differences from full: [64, 64] networks, 150 training episodes (150k steps) instead of 1000, 5000 random
+    // Differences from full: [64, 64] networks, 300 training episodes (300k steps) instead of 1000, 5000 random
     // warm-up steps instead of 10000, evaluated every 25 episodes on 5 episodes (as the config), three budgets
-    // and three penalties, two seeds, 5 inference episodes: 14 runs in about two core-hours here.
+    // and three penalties, two seeds, 5 inference episodes: 14 runs, about an hour of CPU (≈ 0.7 ms a training
+    // step at [64, 64] here).
     return {"quick",
-            {"sac.hidden_layers=[64,64]", "schedule.training_episodes=150", "schedule.learning_starts=5000",
-             "sac.buffer_capacity=150000"},
+            {"sac.hidden_layers=[64,64]", "schedule.training_episodes=300", "schedule.learning_starts=5000",
+             "sac.buffer_capacity=300000"},
             {0.25, 0.5, 1.0},
             {0.5, 1.0, 2.0},
             2.0,

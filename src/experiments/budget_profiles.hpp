@@ -1,7 +1,7 @@
 #pragma once
 // The budgets the energy-budget study (budget_study.hpp) runs at: `full` (configs/cheetah.yaml as
 // rl-baselines3-zoo trains HalfCheetah: 1M steps per run, hours each — for `--launcher slurm`), `quick` (about
-// two core-hours on a 2-core machine) and `smoke` (the integration test, seconds). A profile is the training
+// a core-hour of CPU here) and `smoke` (the integration test, seconds). A profile is the training
 // `--set` overrides on the config file, the grid of budgets and penalties, and the inference budget; its
 // differences from `full` are its whole text.
 #include <string>

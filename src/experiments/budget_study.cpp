@@ -37,20 +37,17 @@ StudyTask train_task(const BudgetStudyOptions& o, const std::string& agent, cons
           {"train", "--resume", dir.string()}};
 }
 
-// φ_P runs in the environment it trained in (its tank, Extended State); the others without a tank, so their
-// outflow is measured unclipped. Every evaluation logs its steps: the report's windows are read from them.
+// Every policy runs in the environment it trained in (--env-from-run): φ_P with its tank and the level in its
+// observation, φ∞ and φ_λ with the tank off (their outflow measured unclipped; φ_λ's return is its penalised
+// one), so the study runs on whatever task the config names. Every evaluation logs its steps: the report's
+// windows are read from them.
 StudyTask evaluate_task(const BudgetStudyOptions& o, const std::string& agent, const std::string& setting,
                         std::uint64_t seed) {
   const fs::path dir = budget_run_dir(o, "eval", agent, setting, seed);
   std::vector<std::string> args{"evaluate", "--policy", budget_run_dir(o, "train", agent, setting, seed).string(),
                                 "--episodes", std::to_string(o.profile.inference_episodes), "--seed",
                                 std::to_string(kBudgetEvaluationSeedOffset + seed), "--out", dir.string(),
-                                "--log-steps"};
-  if (agent == kBudgetAgentTank) {
-    args.push_back("--env-from-run");
-  } else {
-    args.insert(args.end(), {"--env", "cheetah", "--tank", "off"});
-  }
+                                "--log-steps", "--env-from-run"};
   const std::string where = setting.empty() ? "" : " " + setting;
   return {fmt::format("evaluate {}{} seed {}", agent, where, seed), dir, args, {}};
 }

@@ -76,12 +76,13 @@ TEST(BudgetPlan, EveryRunHasItsOwnDirectoryAndTheFlagsOfItsMethod) {
   EXPECT_TRUE(has(penalty_runs.front().args, "--power-penalty-from",
                   budget_run_dir(o, "eval", kBudgetAgentUnconstrained, "", 0).string()));
 
-  // φ_P is evaluated in the environment it trained in (its tank), the others with the tank off.
-  for (const auto& task : find_stage(plan, "evaluate").tasks) {
-    const bool tank = task.name.find("phi_P") != std::string::npos;
-    EXPECT_EQ(std::count(task.args.begin(), task.args.end(), "--env-from-run"), tank ? 1 : 0) << task.name;
-    EXPECT_EQ(has(task.args, "--tank", "off"), !tank) << task.name;
-    EXPECT_EQ(std::count(task.args.begin(), task.args.end(), "--log-steps"), 1) << task.name;
+  // Every policy is evaluated in the environment it trained in (φ_P: its tank), with its steps logged.
+  for (const auto& stage : {"evaluate", "evaluate phi_inf"}) {
+    for (const auto& task : find_stage(plan, stage).tasks) {
+      EXPECT_EQ(std::count(task.args.begin(), task.args.end(), "--env-from-run"), 1) << task.name;
+      EXPECT_EQ(std::count(task.args.begin(), task.args.end(), "--log-steps"), 1) << task.name;
+      EXPECT_EQ(std::count(task.args.begin(), task.args.end(), "--tank"), 0) << task.name;
+    }
   }
 }
 
