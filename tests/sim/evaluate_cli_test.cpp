@@ -107,6 +107,43 @@ TEST_F(EvaluateCli, ExistingResultsAreNotSilentlyOverwritten) {
   EXPECT_NE(read(out / "episodes.csv"), before);
 }
 
+// A policy trained with Extended State needs the tank level in its observation: --env-from-run rebuilds the
+// run's own environment (its tank included), where the environment flags' default (tank off) cannot run it.
+TEST_F(EvaluateCli, EnvFromRunEvaluatesInTheEnvironmentTheRunTrainedIn) {
+  const fs::path run = root_ / "run";
+  const std::string config = std::string(etank::test::source_dir()) + "/configs/pendulum.yaml";
+  const auto trained = run_etank("train --config " + config + " --out " + run.string() +
+                                 " --tank extended_state --tank-init 0.5 --set schedule.training_episodes=1"
+                                 " --set schedule.training_episode_steps=200 --set schedule.learning_starts=100"
+                                 " --set schedule.train_freq=100 --set evaluation.every_episodes=0 --set evaluation.policy=last");
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  const auto plain = run_etank("evaluate --env pendulum --policy " + run.string() + " --episodes 1 --out " +
+                               (root_ / "plain").string());
+  EXPECT_NE(plain.exit_code, 0) << "a 4-D observation for a policy trained on 5: " << plain.output;
+  const fs::path out = root_ / "from_run";
+  const auto from_run =
+      run_etank("evaluate --env-from-run --policy " + run.string() + " --episodes 2 --out " + out.string());
+  ASSERT_EQ(from_run.exit_code, 0) << from_run.output;
+  EXPECT_NE(from_run.output.find("(tank extended_state)"), std::string::npos) << from_run.output;
+  const auto episodes = io::read_csv((out / "episodes.csv").string());
+  for (const auto& row : episodes.rows) {
+    // The run's 0.5 J tank, gating: at most e0 plus one interval's energy leaves it.
+    EXPECT_LE(std::stod(row[episodes.column("energy_spent")]), 0.5 + 0.2) << read(out / "episodes.csv");
+  }
+  EXPECT_NE(read(out / "summary.json").find("\"env_from_run\": true"), std::string::npos);
+
+  for (const std::string& bad : {"--env-from-run --policy " + run.string() + " --tank off",
+                                 "--env-from-run --policy " + run.string() + " --env cheetah",
+                                 std::string("--env-from-run --policy zero")}) {
+    const fs::path refused = root_ / "refused";
+    const auto result = run_etank("evaluate " + bad + " --out " + refused.string());
+    EXPECT_EQ(result.exit_code, 2) << bad << ": " << result.output;
+    EXPECT_EQ(line_count(result.output), 1u) << bad << ": " << result.output;
+    EXPECT_NE(result.output.find("--env-from-run"), std::string::npos) << result.output;
+    EXPECT_FALSE(fs::exists(refused)) << bad;
+  }
+}
+
 TEST_F(EvaluateCli, BadInputIsOneLineNonZeroExitAndNoOutput) {
   const fs::path empty_assets = root_ / "empty_assets";
   const fs::path broken_assets = root_ / "broken_assets";
