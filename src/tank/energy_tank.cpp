@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace etank::tank {
 namespace {
@@ -32,46 +33,57 @@ UpdateRule parse_update_rule(std::string_view text) {
   fail("unknown tank update rule '" + std::string(text) + "' (expected no_refill or exact)");
 }
 
+TankConfigError::TankConfigError(std::string key, std::string value, std::string rule)
+    : std::invalid_argument("tank " + key + " = " + value + " " + rule),
+      key_(std::move(key)),
+      value_(std::move(value)),
+      rule_(std::move(rule)) {}
+
+namespace {
+
+[[noreturn]] void refuse_setting(const char* key, double value, const std::string& rule) {
+  throw TankConfigError(key, number(value), rule);
+}
+
+}  // namespace
+
 void validate(const TankConfig& c) {
   if (!std::isfinite(c.initial_energy_j) || c.initial_energy_j < 0.0) {
-    fail("tank initial_energy_j = " + number(c.initial_energy_j) + ": must be a finite energy >= 0 J");
+    refuse_setting("initial_energy_j", c.initial_energy_j, "must be a finite energy >= 0 J");
   }
   if (!std::isfinite(c.threshold_j) || c.threshold_j < 0.0) {
-    fail("tank threshold_j = " + number(c.threshold_j) + ": must be a finite energy >= 0 J");
+    refuse_setting("threshold_j", c.threshold_j, "must be a finite energy >= 0 J");
   }
   if (c.initial_energy_j <= c.threshold_j) {
-    fail("tank initial_energy_j = " + number(c.initial_energy_j) + " must exceed threshold_j = " +
-         number(c.threshold_j) + ": the tank would start depleted");
+    refuse_setting("initial_energy_j", c.initial_energy_j,
+                   "must exceed threshold_j = " + number(c.threshold_j) + ": the tank would start depleted");
   }
   if (c.max_energy_j) {
     const double e_max = *c.max_energy_j;
     if (c.rule != UpdateRule::exact) {
-      fail("tank max_energy_j = " + number(e_max) +
-           " is only meaningful with the exact rule (no_refill never refills)");
+      refuse_setting("max_energy_j", e_max, "is only meaningful with the exact rule (no_refill never refills)");
     }
     if (!std::isfinite(e_max) || e_max < c.initial_energy_j) {
-      fail("tank max_energy_j = " + number(e_max) + ": must be finite and >= initial_energy_j = " +
-           number(c.initial_energy_j));
+      refuse_setting("max_energy_j", e_max,
+                     "must be finite and >= initial_energy_j = " + number(c.initial_energy_j));
     }
   }
   if (!std::isfinite(c.smooth_band_j) || c.smooth_band_j < 0.0) {
-    fail("tank smooth_band_j = " + number(c.smooth_band_j) + ": must be a finite energy >= 0 J");
+    refuse_setting("smooth_band_j", c.smooth_band_j, "must be a finite energy >= 0 J");
   }
   if (c.power_limit_w && !(std::isfinite(*c.power_limit_w) && *c.power_limit_w > 0.0)) {
-    fail("tank power_limit_w = " + number(*c.power_limit_w) + ": must be a finite power > 0 W");
+    refuse_setting("power_limit_w", *c.power_limit_w, "must be a finite power > 0 W");
   }
   if (c.refill_stop_j) {
     const double stop = *c.refill_stop_j;
     if (c.rule != UpdateRule::exact) {
-      fail("tank refill_stop_j = " + number(stop) +
-           " is only meaningful with the exact rule (no_refill never refills)");
+      refuse_setting("refill_stop_j", stop, "is only meaningful with the exact rule (no_refill never refills)");
     }
     if (!std::isfinite(stop) || stop <= c.threshold_j) {
-      fail("tank refill_stop_j = " + number(stop) + ": must be finite and > threshold_j = " +
-           number(c.threshold_j));
+      refuse_setting("refill_stop_j", stop, "must be finite and > threshold_j = " + number(c.threshold_j));
     }
     if (c.max_energy_j && stop > *c.max_energy_j) {
-      fail("tank refill_stop_j = " + number(stop) + ": must be <= max_energy_j = " + number(*c.max_energy_j));
+      refuse_setting("refill_stop_j", stop, "must be <= max_energy_j = " + number(*c.max_energy_j));
     }
   }
 }

@@ -58,6 +58,8 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "tank/detail/fault_latch.hpp"
@@ -80,10 +82,15 @@ std::string_view to_string(UpdateRule rule) noexcept;
 /// \throws std::invalid_argument naming the text and the accepted values.
 UpdateRule parse_update_rule(std::string_view text);
 
-/// Everything that defines a tank. Energies in joules, powers in watts. The defaults are the paper's tank
-/// with e0 = 1 J; every variant beyond the paper is off by default.
+/// Everything that defines a tank. Energies in joules, powers in watts. Every variant beyond the paper is off
+/// by default. Each field is described once, for the YAML key, the CLI flag and the Python keyword, in
+/// tank/tank_fields.hpp; a new setting is a member here and one line there.
 struct TankConfig {
-  double initial_energy_j = 1.0;         ///< e0 [J], finite, > threshold_j
+  /// e0 [J], finite, > threshold_j. Default 1e12 J: effectively unlimited, so that a tank nobody gave a budget
+  /// to measures ê exactly (the books are exact at 1e12 J: energy_books.hpp) and never cuts a torque — a
+  /// gate that acts is a budget chosen on purpose (the paper's is the task energy e*, measured by
+  /// `etank task-energy` and passed explicitly), never an accident of a default.
+  double initial_energy_j = 1e12;
   double threshold_j = 0.0;              ///< ε [J], finite, >= 0
   UpdateRule rule = UpdateRule::no_refill;
   std::optional<double> max_energy_j;    ///< e_max [J]: saturation of refills; exact rule only, >= e0
@@ -92,12 +99,31 @@ struct TankConfig {
   std::optional<double> power_limit_w;   ///< P_max [W], finite, > 0: the gate then needs the joint velocity
   std::optional<double> refill_stop_j;   ///< refills stop at or above this level [J]; exact rule only,
                                          ///< > ε and <= e_max if both are set
+
+  bool operator==(const TankConfig&) const = default;
+};
+
+/// What validate() throws: std::invalid_argument whose what() is "tank KEY = VALUE RULE", with the parts
+/// apart so that each surface names the setting its own way (tank.KEY in a config file, its CLI flag, its
+/// Python keyword: tank/tank_fields.hpp). KEY is the field's key in that list.
+class TankConfigError : public std::invalid_argument {
+ public:
+  TankConfigError(std::string key, std::string value, std::string rule);
+  const std::string& key() const noexcept { return key_; }      ///< e.g. "initial_energy_j"
+  const std::string& value() const noexcept { return value_; }  ///< the refused value as text
+  /// What it must be, a predicate naming other settings by key: "must be ...", "is only meaningful ...".
+  const std::string& rule() const noexcept { return rule_; }
+
+ private:
+  std::string key_;
+  std::string value_;
+  std::string rule_;
 };
 
 /// Checks a config without building a tank.
-/// \throws std::invalid_argument with a message naming the field and its value when the config is unusable:
-/// negative or non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with
-/// the no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
+/// \throws TankConfigError naming the field and its value when the config is unusable: negative or
+/// non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with the
+/// no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
 /// non-finite band, a power limit that is not a finite positive power, a refill stop with the no_refill rule,
 /// at or below ε, or above e_max.
 void validate(const TankConfig& config);

@@ -1,6 +1,6 @@
 etank_add_test(tank_test
   SOURCES energy_tank_test.cpp task_energy_test.cpp passivity_monitor_test.cpp tank_variants_test.cpp
-    tank_ports_test.cpp gate_shaping_test.cpp
+    tank_ports_test.cpp gate_shaping_test.cpp tank_fields_test.cpp
   LIBS etank_tank)
 etank_add_test(tank_property_test
   SOURCES tank_property_test.cpp
