@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "config/train_config.hpp"
+#include "tank/tank_fields.hpp"
 
 namespace etank::config::fields {
 
@@ -23,14 +24,7 @@ void visit_fields(Config& c, Visitor& v) {
   v.field("passivity_tolerance_j", c.env.passivity_tolerance_j);
   v.section("tank");
   v.field("mode", c.tank.mode);
-  v.field("initial_energy_j", c.tank.initial_energy_j);
-  v.field("threshold_j", c.tank.threshold_j);
-  v.field("rule", c.tank.rule);
-  v.field("max_energy_j", c.tank.max_energy_j);
-  v.field("smooth_band_j", c.tank.smooth_band_j);
-  v.field("smooth_profile", c.tank.smooth_profile);
-  v.field("power_limit_w", c.tank.power_limit_w);
-  v.field("refill_stop_j", c.tank.refill_stop_j);
+  tank::for_each_tank_field([&](const auto& setting) { v.field(std::string(setting.key), c.tank.*setting.member); });
   v.field("ports", c.tank.ports);
   v.section("sac");
   v.field("learner", c.sac.learner);

@@ -49,21 +49,16 @@ struct EnvSection {
   double passivity_tolerance_j = 1e-6;        // a step with a passivity residual above this is a violation
 };
 
-// Mirrors the tank flags of `etank evaluate` (--tank, --tank-init, --tank-threshold, --tank-rule, --tank-max,
-// --tank-smooth-band, --tank-smooth-profile, --tank-power-limit, --tank-refill-stop, --tank-ports).
-struct TankSection {
-  core::TankMode mode = core::TankMode::off;
-  double initial_energy_j = 1e6;              // e0 [J]; with mode off the tank only measures ê_k
-  double threshold_j = 0.0;                   // ε [J]
-  tank::UpdateRule rule = tank::UpdateRule::no_refill;
-  std::optional<double> max_energy_j;         // e_max [J], exact rule only
-  double smooth_band_j = 0.0;                 // b [J]: torque fades out over [ε, ε + b]; 0 = hard switch
-  tank::GateProfile smooth_profile = tank::GateProfile::cosine;
-  std::optional<double> power_limit_w;        // P_max [W]: outflow per physics step <= P_max·T (predicted)
-  std::optional<double> refill_stop_j;        // refills refused at or above this level [J], exact rule only
+// The tank's settings are tank::TankConfig itself, with its defaults (e0: tank/energy_tank.hpp says why);
+// their keys under tank: are tank/tank_fields.hpp's list, the same the CLI's --tank-* flags and the Python
+// keywords walk. Beside them, how the environment uses its tank (mode) and its named ports.
+struct TankSection : tank::TankConfig {
+  core::TankMode mode = core::TankMode::off;  // with mode off the tank only measures ê_k
   // Named ports sharing the level (empty: the paper's single tank). YAML: a list of
   // {name: arm, dofs: 7, power_limit_w: 50} (power_limit_w optional), or the flag's text "arm:7@50,gripper:2".
   std::vector<tank::TankPort> ports;
+
+  const tank::TankConfig& settings() const { return *this; }  // the tank's own settings, without mode and ports
 };
 
 struct SacSection {

@@ -11,6 +11,7 @@
 #include "config/number_text.hpp"
 #include "config/train_config.hpp"
 #include "io/error.hpp"
+#include "tank/energy_tank.hpp"
 #include "tank/tank_ports.hpp"
 
 namespace etank::config {
@@ -39,29 +40,11 @@ void validate(const TrainConfig& c) {
   if (c.env.name.empty()) range_error("env.name", "''", "must name an environment");
   if (!(std::isfinite(c.env.passivity_tolerance_j) && c.env.passivity_tolerance_j >= 0.0))
     range_error("env.passivity_tolerance_j", number_text(c.env.passivity_tolerance_j), "must be a finite number >= 0");
-  if (!(std::isfinite(c.tank.threshold_j) && c.tank.threshold_j >= 0.0))
-    range_error("tank.threshold_j", number_text(c.tank.threshold_j), "must be a finite number >= 0");
-  if (!(std::isfinite(c.tank.initial_energy_j) && c.tank.initial_energy_j > c.tank.threshold_j))
-    range_error("tank.initial_energy_j", number_text(c.tank.initial_energy_j),
-                fmt::format("must be finite and > tank.threshold_j ({})", number_text(c.tank.threshold_j)));
-  if (c.tank.max_energy_j) {
-    if (c.tank.rule != tank::UpdateRule::exact)
-      range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "is only meaningful with tank.rule = exact");
-    if (!(std::isfinite(*c.tank.max_energy_j) && *c.tank.max_energy_j >= c.tank.initial_energy_j))
-      range_error("tank.max_energy_j", number_text(*c.tank.max_energy_j), "must be finite and >= tank.initial_energy_j");
-  }
-  if (!(std::isfinite(c.tank.smooth_band_j) && c.tank.smooth_band_j >= 0.0))
-    range_error("tank.smooth_band_j", number_text(c.tank.smooth_band_j), "must be a finite number >= 0");
-  if (c.tank.power_limit_w && !(std::isfinite(*c.tank.power_limit_w) && *c.tank.power_limit_w > 0.0))
-    range_error("tank.power_limit_w", number_text(*c.tank.power_limit_w), "must be a finite number > 0");
-  if (c.tank.refill_stop_j) {
-    const double stop = *c.tank.refill_stop_j;
-    if (c.tank.rule != tank::UpdateRule::exact)
-      range_error("tank.refill_stop_j", number_text(stop), "is only meaningful with tank.rule = exact");
-    if (!(std::isfinite(stop) && stop > c.tank.threshold_j))
-      range_error("tank.refill_stop_j", number_text(stop), "must be finite and > tank.threshold_j");
-    if (c.tank.max_energy_j && stop > *c.tank.max_energy_j)
-      range_error("tank.refill_stop_j", number_text(stop), "must be <= tank.max_energy_j");
+  // The tank's own rules, one source: its error names the setting by its key in tank/tank_fields.hpp.
+  try {
+    tank::validate(c.tank.settings());
+  } catch (const tank::TankConfigError& error) {
+    throw UserError(fmt::format("config: tank.{} = {} {}", error.key(), error.value(), error.rule()));
   }
   if (!c.tank.ports.empty()) {
     try {

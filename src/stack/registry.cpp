@@ -67,14 +67,7 @@ EnvConfig env_config_of(const config::TrainConfig& c, int max_episode_steps) {
   EnvConfig e;
   e.name = c.env.name;
   e.tank_mode = c.tank.mode;
-  e.tank.initial_energy_j = c.tank.initial_energy_j;
-  e.tank.threshold_j = c.tank.threshold_j;
-  e.tank.rule = c.tank.rule;
-  e.tank.max_energy_j = c.tank.max_energy_j;
-  e.tank.smooth_band_j = c.tank.smooth_band_j;
-  e.tank.smooth_profile = c.tank.smooth_profile;
-  e.tank.power_limit_w = c.tank.power_limit_w;
-  e.tank.refill_stop_j = c.tank.refill_stop_j;
+  e.tank = c.tank.settings();
   e.tank_ports = c.tank.ports;
   e.passivity_tolerance_j = c.env.passivity_tolerance_j;
   e.max_episode_steps = max_episode_steps;

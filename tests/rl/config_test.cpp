@@ -3,9 +3,12 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "config/train_config.hpp"
 #include "io/error.hpp"
+#include "tank/energy_tank.hpp"
+#include "tank/tank_fields.hpp"
 #include "support/test_paths.hpp"
 
 namespace etank::config {
@@ -192,6 +195,51 @@ TEST(ConfigTest, TankPortsReadAsAListOrTheFlagsTextAndReadBack) {
             std::string::npos);
   EXPECT_NE(error_of({"tank.ports=arm"}).find("tank.ports: tank port 'arm' must look like"), std::string::npos);
   EXPECT_NE(error_of({"tank.ports={arm: 7}"}).find("tank.ports: expected a list of ports"), std::string::npos);
+}
+
+// The tank section walks tank/tank_fields.hpp: every setting of the list is a key under tank:, written and read
+// back, refused naming that key, and with TankConfig's defaults — a setting missing from the reader or the
+// writer fails here.
+TEST(ConfigTest, EveryTankSettingRoundTripsThroughTheYaml) {
+  // Every setting away from its default, together valid (exact rule: e_max and the refill stop apply).
+  TrainConfig c = load_train_config(kPendulum);
+  c.tank.initial_energy_j = 5.0;
+  c.tank.threshold_j = 0.5;
+  c.tank.rule = tank::UpdateRule::exact;
+  c.tank.max_energy_j = 10.0;
+  c.tank.smooth_band_j = 0.25;
+  c.tank.smooth_profile = tank::GateProfile::linear;
+  c.tank.power_limit_w = 7.0;
+  c.tank.refill_stop_j = 8.0;
+  validate(c);
+  const std::string yaml = to_yaml(c);
+  const TrainConfig back = parse_train_config(yaml, "resolved");
+  tank::for_each_tank_field([&](const auto& setting) {
+    EXPECT_NE(c.tank.*setting.member, setting.default_value()) << setting.key << ": give it a value of its own here";
+    EXPECT_NE(yaml.find(std::string("\n  ") + std::string(setting.key) + ": "), std::string::npos) << setting.key << "\n" << yaml;
+    EXPECT_EQ(back.tank.*setting.member, c.tank.*setting.member) << setting.key;
+  });
+  EXPECT_EQ(back.tank.settings(), c.tank.settings());
+}
+
+TEST(ConfigTest, EveryTankSettingIsCheckedByTheTankNamingItsKey) {
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    const std::string bad = tank::is_tank_choice<Value> ? "sometimes" : ".nan";
+    const std::string message = error_of({"tank." + std::string(setting.key) + "=" + bad});
+    EXPECT_NE(message.find("tank." + std::string(setting.key) + " = "), std::string::npos)
+        << setting.key << ": " << message;
+  });
+  // The tank's own rule, not a copy: its message, under the config's key.
+  EXPECT_NE(error_of({"tank.threshold_j=2e9"}, kPendulum).find("tank.initial_energy_j = 1000000 must exceed threshold_j"),
+            std::string::npos)
+      << error_of({"tank.threshold_j=2e9"});
+}
+
+TEST(ConfigTest, TheTankDefaultsAreTheTanksOwn) {
+  const TrainConfig empty = parse_train_config("", "empty");
+  EXPECT_EQ(empty.tank.settings(), tank::TankConfig{});
+  EXPECT_EQ(empty.tank.initial_energy_j, 1e12);  // the one default of e0 (tank/energy_tank.hpp)
 }
 
 TEST(ConfigTest, AnInfiniteObservationClipReadsBack) {
