@@ -3,10 +3,15 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
 #include "io/error.hpp"
+#include "tank/tank_fields.hpp"
 #include "tank/tank_ports.hpp"
 #include "wrappers/force_field.hpp"
 #include "wrappers/periodic_force_field.hpp"
@@ -27,7 +32,48 @@ std::string described(const std::string& text, EnvFlagSet set, const std::string
   return default_text.empty() ? text : fmt::format("{} (default: {})", text, default_text);
 }
 
+// A setting's flag help: its line and unit, and where its default comes from.
+std::string setting_help(const auto& setting, EnvFlagSet set) {
+  const std::string text = setting.unit.empty() ? std::string(setting.help)
+                                                : fmt::format("{} [{}]", setting.help, setting.unit);
+  return described(text, set, fmt::format("tank.{}", setting.key));
+}
+
+// One flag per setting of tank/tank_fields.hpp: numbers bound to options.tank, choices to their text (parsed by
+// to_env_config, so that a bad name is a UserError naming the flag). Optional settings have no default to show.
+void add_tank_setting_flags(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    const std::string flag(setting.flag);
+    if constexpr (tank::is_tank_choice<Value>) {
+      std::string& text = options.choice_texts[std::string(setting.key)];
+      text = std::string(tank::to_string(options.tank.*setting.member));
+      with_default(command.add_option(flag, text, setting_help(setting, set)), set);
+    } else if constexpr (std::is_same_v<Value, double>) {
+      with_default(command.add_option(flag, options.tank.*setting.member, setting_help(setting, set)), set);
+    } else {
+      command.add_option(flag, options.tank.*setting.member, setting_help(setting, set));
+    }
+  });
+}
+
+// The key a setting has in evaluate's arguments.json: its flag in snake case with its unit, e.g. tank_init_j.
+std::string json_key(const auto& setting) {
+  std::string key(setting.flag.substr(2));
+  std::replace(key.begin(), key.end(), '-', '_');
+  if (!setting.unit.empty()) key += "_" + std::string(1, static_cast<char>(std::tolower(setting.unit.front())));
+  return key;
+}
+
 }  // namespace
+
+std::string_view flag_of(std::string_view key) {
+  std::string_view flag = "--tank-*";
+  tank::for_each_tank_field([&](const auto& setting) {
+    if (setting.key == key) flag = setting.flag;
+  });
+  return flag;
+}
 
 void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
   with_default(command.add_option("--env", options.env,
@@ -44,34 +90,7 @@ void add_env_options(CLI::App& command, EnvOptions& options, EnvFlagSet set) {
                                               "extended_termination, extended_state",
                                               set, "tank.mode")),
                  set);
-    with_default(command.add_option("--tank-init", options.tank_init_j,
-                                    described("Initial tank energy e0 [J]", set, "tank.initial_energy_j")),
-                 set);
-    with_default(command.add_option("--tank-threshold", options.tank_threshold_j,
-                                    described("Depletion threshold ε [J]", set, "tank.threshold_j")),
-                 set);
-    with_default(command.add_option("--tank-rule", options.tank_rule,
-                                    described("Tank update rule: no_refill (the paper) or exact", set, "tank.rule")),
-                 set);
-    command.add_option(
-        "--tank-max", options.tank_max_j,
-        described("Saturation of refills e_max [J] (exact rule only; default: none)", set, "tank.max_energy_j"));
-    with_default(command.add_option("--tank-smooth-band", options.tank_smooth_band_j,
-                                    described("Width b of the band [ε, ε+b] over which the gate fades the torque "
-                                              "out [J]; 0 = the hard switch",
-                                              set, "tank.smooth_band_j")),
-                 set);
-    with_default(command.add_option("--tank-smooth-profile", options.tank_smooth_profile,
-                                    described("Shape of the fade over the band: cosine or linear", set,
-                                              "tank.smooth_profile")),
-                 set);
-    command.add_option("--tank-power-limit", options.tank_power_limit_w,
-                       described("Largest power the gate lets out of the tank, P_max [W] (predicted per physics "
-                                 "step; default: none)",
-                                 set, "tank.power_limit_w"));
-    command.add_option("--tank-refill-stop", options.tank_refill_stop_j,
-                       described("Level at or above which refills are refused [J] (exact rule only; default: none)",
-                                 set, "tank.refill_stop_j"));
+    add_tank_setting_flags(command, options, set);
   }
   // task-energy too: each port's share of e* (energy_spent_NAME per episode, port_task_energy_j).
   command.add_option("--tank-ports", options.tank_ports,
@@ -108,22 +127,27 @@ stack::EnvConfig to_env_config(const EnvOptions& options, TankFlagCheck check) {
   stack::EnvConfig config;
   config.name = options.env;
   config.tank_mode = parsed_flag("--tank", core::parse_tank_mode, options.tank_mode);
-  config.tank.rule = parsed_flag("--tank-rule", tank::parse_update_rule, options.tank_rule);
-  config.tank.initial_energy_j = options.tank_init_j;
-  config.tank.threshold_j = options.tank_threshold_j;
-  config.tank.max_energy_j = options.tank_max_j;
-  config.tank.smooth_profile =
-      parsed_flag("--tank-smooth-profile", tank::parse_gate_profile, options.tank_smooth_profile);
-  config.tank.smooth_band_j = options.tank_smooth_band_j;
-  config.tank.power_limit_w = options.tank_power_limit_w;
-  config.tank.refill_stop_j = options.tank_refill_stop_j;
+  config.tank = options.tank;
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    if constexpr (tank::is_tank_choice<Value>) {
+      const auto text = options.choice_texts.find(setting.key);
+      if (text == options.choice_texts.end()) return;  // no flags added: the options' own value
+      const auto parse = [](const std::string& name) {
+        Value value{};
+        tank::parse_choice(name, value);
+        return value;
+      };
+      config.tank.*setting.member = parsed_flag(std::string(setting.flag).c_str(), parse, text->second);
+    }
+  });
   if (options.tank_ports) config.tank_ports = parsed_flag("--tank-ports", tank::parse_tank_ports, *options.tank_ports);
-  try {
-    if (check == TankFlagCheck::alone) tank::validate(config.tank);
-  } catch (const std::invalid_argument& error) {
-    throw UserError(fmt::format(
-        "--tank-init/--tank-threshold/--tank-max/--tank-smooth-band/--tank-power-limit/--tank-refill-stop: {}",
-        error.what()));
+  if (check == TankFlagCheck::alone) {
+    try {
+      tank::validate(config.tank);
+    } catch (const tank::TankConfigError& error) {
+      throw UserError(fmt::format("{}: {}", flag_of(error.key()), error.what()));
+    }
   }
   if (options.force) config.force_field = wrappers::parse_force_field(*options.force);
   if (options.periodic_force) config.periodic_force = wrappers::parse_periodic_force(*options.periodic_force);
@@ -138,18 +162,20 @@ nlohmann::json to_json(const EnvOptions& options) {
   nlohmann::json json = {
       {"env", options.env},
       {"tank", options.tank_mode},
-      {"tank_init_j", options.tank_init_j},
-      {"tank_threshold_j", options.tank_threshold_j},
-      {"tank_rule", options.tank_rule},
       {"passivity_tol_j", options.passivity_tolerance_j},
   };
-  json["tank_max_j"] = options.tank_max_j ? nlohmann::json(*options.tank_max_j) : nlohmann::json(nullptr);
-  json["tank_smooth_band_j"] = options.tank_smooth_band_j;
-  json["tank_smooth_profile"] = options.tank_smooth_profile;
-  json["tank_power_limit_w"] =
-      options.tank_power_limit_w ? nlohmann::json(*options.tank_power_limit_w) : nlohmann::json(nullptr);
-  json["tank_refill_stop_j"] =
-      options.tank_refill_stop_j ? nlohmann::json(*options.tank_refill_stop_j) : nlohmann::json(nullptr);
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    const auto& value = options.tank.*setting.member;
+    if constexpr (tank::is_tank_choice<Value>) {
+      const auto text = options.choice_texts.find(setting.key);
+      json[json_key(setting)] = text != options.choice_texts.end() ? text->second : std::string(tank::to_string(value));
+    } else if constexpr (std::is_same_v<Value, double>) {
+      json[json_key(setting)] = value;
+    } else {
+      json[json_key(setting)] = value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+    }
+  });
   json["tank_ports"] = options.tank_ports ? nlohmann::json(*options.tank_ports) : nlohmann::json(nullptr);
   json["force"] = options.force ? nlohmann::json(*options.force) : nlohmann::json(nullptr);
   json["force_periodic"] = options.periodic_force ? nlohmann::json(*options.periodic_force) : nlohmann::json(nullptr);

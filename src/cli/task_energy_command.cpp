@@ -45,7 +45,7 @@ void run_task_energy(TaskEnergyOptions o) {
   }
   if (o.episodes < 1) throw UserError(fmt::format("--episodes {} must be at least 1", o.episodes));
   if (!(o.margin >= 0.0)) throw UserError(fmt::format("--margin {} must be >= 0", o.margin));
-  o.env.tank_init_j = kUnreachableBudgetJ;
+  o.env.tank.initial_energy_j = kUnreachableBudgetJ;
   auto env = stack::make_env(to_env_config(o.env));
   auto policy = experiments::make_policy(o.policy, env->spec(), o.seed);
   io::StagedOutputDir out(o.out, o.overwrite);

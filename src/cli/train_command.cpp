@@ -27,6 +27,7 @@
 #include "runtime/blas.hpp"
 #include "runtime/interrupt.hpp"
 #include "stack/registry.hpp"
+#include "tank/tank_fields.hpp"
 
 namespace etank::cli {
 namespace fs = std::filesystem;
@@ -46,33 +47,22 @@ struct TrainCommandOptions {
 
 bool given(CLI::App* command, const std::string& flag) { return command->get_option(flag)->count() > 0; }
 
-// The flags that set something a run records in its config.yaml (all but --threads and --resume itself).
-const std::vector<std::string> kSettingFlags = {"--config",
-                                                "--out",
-                                                "--seed",
-                                                "--env",
-                                                "--tank",
-                                                "--tank-init",
-                                                "--tank-init-from",
-                                                "--tank-init-scale",
-                                                "--tank-threshold",
-                                                "--tank-rule",
-                                                "--tank-max",
-                                                "--tank-smooth-band",
-                                                "--tank-smooth-profile",
-                                                "--tank-power-limit",
-                                                "--tank-refill-stop",
-                                                "--force",
-                                                "--force-periodic",
-                                                "--passivity-tol",
-                                                "--no-buffer-checkpoint",
-                                                "--overwrite"};
+// The flags that set something a run records in its config.yaml (all but --threads and --resume itself): the
+// tank's settings' flags (tank/tank_fields.hpp) and these.
+std::vector<std::string> setting_flags() {
+  std::vector<std::string> flags = {"--config", "--out",   "--seed",           "--env",
+                                    "--tank",   "--tank-init-from", "--tank-init-scale", "--tank-ports",
+                                    "--force",  "--force-periodic", "--passivity-tol",   "--no-buffer-checkpoint",
+                                    "--overwrite"};
+  tank::for_each_tank_field([&](const auto& setting) { flags.emplace_back(setting.flag); });
+  return flags;
+}
 
 // A resumed run continues exactly as recorded. The changes accepted are more training episodes, given as
 // --set schedule.training_episodes=N, and the learner implementation, --set sac.learner=autograd|fused (the same
 // maths; either reads the other's checkpoints); everything else would change the run behind its record.
 config::TrainConfig resumed_config(const TrainCommandOptions& o, CLI::App* command) {
-  for (const std::string& flag : kSettingFlags) {
+  for (const std::string& flag : setting_flags()) {
     if (given(command, flag))
       throw UserError(
           fmt::format("--resume continues {} exactly as recorded in its config.yaml: {} would change "
@@ -127,15 +117,10 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   // of the config by config::validate (so that they may rely on the file's values, e.g. its update rule).
   const stack::EnvConfig flags = to_env_config(o.env, TankFlagCheck::after_merging);
   if (given(command, "--tank")) c.tank.mode = flags.tank_mode;
-  if (given(command, "--tank-init")) c.tank.initial_energy_j = o.env.tank_init_j;
+  tank::for_each_tank_field([&](const auto& setting) {
+    if (given(command, std::string(setting.flag))) c.tank.*setting.member = flags.tank.*setting.member;
+  });
   if (given(command, "--tank-init-from")) c.tank.initial_energy_j = initial_energy_from(o, command);
-  if (given(command, "--tank-threshold")) c.tank.threshold_j = o.env.tank_threshold_j;
-  if (given(command, "--tank-rule")) c.tank.rule = flags.tank.rule;
-  if (given(command, "--tank-max")) c.tank.max_energy_j = o.env.tank_max_j;
-  if (given(command, "--tank-smooth-band")) c.tank.smooth_band_j = flags.tank.smooth_band_j;
-  if (given(command, "--tank-smooth-profile")) c.tank.smooth_profile = flags.tank.smooth_profile;
-  if (given(command, "--tank-power-limit")) c.tank.power_limit_w = flags.tank.power_limit_w;
-  if (given(command, "--tank-refill-stop")) c.tank.refill_stop_j = flags.tank.refill_stop_j;
   if (given(command, "--tank-ports")) c.tank.ports = flags.tank_ports;
   config::validate(c);
   return c;

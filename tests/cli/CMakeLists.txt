@@ -1,10 +1,10 @@
 etank_add_test(cli_test
   SOURCES cli_test.cpp
-  LIBS etank_io)
+  LIBS etank_io etank_tank)
 add_dependencies(cli_test etank)
 etank_add_test(cli_help_test
   SOURCES help_test.cpp
-  LIBS etank_io)
+  LIBS etank_io etank_tank)
 add_dependencies(cli_help_test etank)
 if(TARGET etank_sim)
   etank_add_test(task_energy_cli_test

@@ -1,7 +1,11 @@
 // End-to-end checks of the etank binary: exit codes and messages a user sees.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <type_traits>
+
 #include "cli_runner.hpp"
+#include "tank/tank_fields.hpp"
 
 namespace etank {
 namespace {
@@ -31,6 +35,25 @@ TEST(Cli, ImpossibleTankSettingsAreOneLineErrors) {
   EXPECT_NE(bad_rule.exit_code, 0);
   const auto no_command = testing_support::run_etank("");
   EXPECT_NE(no_command.exit_code, 0);
+}
+
+// Each tank flag reaches the tank: a value the tank refuses is one line naming the flag and the setting, and
+// nothing is written.
+TEST(Cli, EveryTankFlagIsCheckedByTheTankNamingTheFlag) {
+  const std::string out = ::testing::TempDir() + "etank_cli_tank_flags";
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    const std::string bad = tank::is_tank_choice<Value> ? "sometimes" : "-1";
+    const std::string flag(setting.flag);
+    const auto r = testing_support::run_etank("evaluate --episodes 1 --out " + out + " " + flag + " " + bad);
+    EXPECT_EQ(r.exit_code, 2) << flag << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("etank: error: " + flag + ": ", 0), 0u) << flag << ": " << r.output;
+    EXPECT_EQ(testing_support::line_count(r.output), 1u) << r.output;
+    if constexpr (!tank::is_tank_choice<Value>) {
+      EXPECT_NE(r.output.find(std::string(setting.key) + " = -1"), std::string::npos) << r.output;
+    }
+  });
+  EXPECT_NE(testing_support::run_command("test -e " + out).exit_code, 0) << "nothing is written";
 }
 
 }  // namespace

@@ -2,9 +2,12 @@
 // are listed, and no choice is offered that the command refuses.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "tank/energy_tank.hpp"
+#include "tank/tank_fields.hpp"
 
 namespace etank {
 namespace {
@@ -44,6 +47,25 @@ TEST(Help, TaskEnergyOffersOnlyTheModeItAcceptsAndShowsItsDefaults) {
   EXPECT_FALSE(mentions(help, "--tank-init")) << "the budget is fixed out of reach while e* is measured\n" << help;
   for (const char* shown : {"--episodes INT=100", "--seed UINT:SEED=0", "--margin FLOAT=0.05"})
     EXPECT_TRUE(mentions(help, shown)) << shown << "\n" << help;
+}
+
+// The flags are tank/tank_fields.hpp's list: each setting has its flag on every command that builds a tank,
+// evaluate showing the tank's own default, train naming the config key that decides instead.
+TEST(Help, EveryTankSettingHasItsFlagWithTheTanksDefault) {
+  const std::string evaluate = help_of("evaluate");
+  const std::string train = help_of("train");
+  tank::for_each_tank_field([&](const auto& setting) {
+    const std::string flag(setting.flag);
+    EXPECT_TRUE(mentions(evaluate, flag + " ")) << flag << "\n" << evaluate;
+    EXPECT_TRUE(mentions(train, flag + " ")) << flag << "\n" << train;
+    EXPECT_TRUE(mentions(train, "the config's tank." + std::string(setting.key))) << setting.key << "\n" << train;
+  });
+  // The one default of e0, as the CLI prints a double (CLI11: a stream's default format).
+  std::ostringstream e0;
+  e0 << tank::TankConfig{}.initial_energy_j;
+  EXPECT_EQ(e0.str(), "1e+12");
+  EXPECT_TRUE(mentions(evaluate, "--tank-init FLOAT=" + e0.str())) << evaluate;
+  EXPECT_TRUE(mentions(evaluate, "--tank-rule TEXT=no_refill")) << evaluate;
 }
 
 TEST(Help, ReproduceAndTankDemoShowTheirDefaults) {
