@@ -1,7 +1,11 @@
 #include "bindings.hpp"
 
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
+
+#include "tank/tank_fields.hpp"
 
 namespace etank::python {
 
@@ -23,17 +27,103 @@ py::array_t<double> copy_of(std::span<const double> values) {
   return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
 }
 
-tank::TankConfig tank_config(const TankArguments& a) {
+namespace {
+
+std::string repr_text(const py::handle& value) { return py::repr(value).cast<std::string>(); }
+
+// One keyword's value as the setting's type; ValueError naming the keyword for a value of another kind.
+void read_keyword(const char* key, const py::handle& value, double& out) {
+  if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+                                            py::hasattr(value, "__float__"))) {
+    throw py::value_error(std::string(key) + ": expected a number, got " + repr_text(value));
+  }
+  out = value.cast<double>();
+}
+void read_keyword(const char* key, const py::handle& value, std::optional<double>& out) {
+  if (value.is_none()) {
+    out.reset();
+    return;
+  }
+  double number = 0.0;
+  read_keyword(key, value, number);
+  out = number;
+}
+template <class Choice>
+  requires tank::is_tank_choice<Choice>
+void read_keyword(const char* key, const py::handle& value, Choice& out) {
+  if (!py::isinstance<py::str>(value)) throw py::value_error(std::string(key) + ": expected a string, got " + repr_text(value));
+  try {
+    tank::parse_choice(value.cast<std::string>(), out);
+  } catch (const std::invalid_argument& error) {
+    throw py::value_error(std::string(key) + ": " + error.what());
+  }
+}
+
+template <class T>
+const char* kind_of() {
+  if constexpr (std::is_same_v<T, double>) return "number";
+  if constexpr (std::is_same_v<T, std::optional<double>>) return "optional number";
+  return "choice";
+}
+
+std::string known_keys() {
+  std::string keys;
+  tank::for_each_tank_field([&](const auto& setting) { keys += (keys.empty() ? "" : ", ") + std::string(setting.key); });
+  return keys;
+}
+
+}  // namespace
+
+py::object python_value(double value) { return py::float_(value); }
+py::object python_value(const std::optional<double>& value) { return value ? py::object(py::float_(*value)) : py::none(); }
+
+tank::TankConfig tank_config_of(const py::dict& keywords, const char* caller) {
   tank::TankConfig config;
-  config.initial_energy_j = a.initial_energy_j;
-  config.threshold_j = a.threshold_j;
-  config.rule = tank::parse_update_rule(a.rule);  // std::invalid_argument → ValueError
-  config.max_energy_j = a.max_energy_j;
-  config.smooth_band_j = a.smooth_band_j;
-  config.smooth_profile = tank::parse_gate_profile(a.smooth_profile);
-  config.power_limit_w = a.power_limit_w;
-  config.refill_stop_j = a.refill_stop_j;
+  std::size_t read = 0;
+  tank::for_each_tank_field([&](const auto& setting) {
+    const std::string key(setting.key);
+    if (!keywords.contains(key)) return;
+    read_keyword(key.c_str(), keywords[py::str(key)], config.*setting.member);
+    ++read;
+  });
+  if (read != keywords.size()) {
+    for (const auto& [key, value] : keywords) {
+      bool known = false;
+      const std::string name = py::str(key).cast<std::string>();
+      tank::for_each_tank_field([&](const auto& setting) { known = known || setting.key == name; });
+      if (!known) {
+        throw py::type_error(std::string(caller) + ": unexpected keyword '" + name + "' (the tank's: " + known_keys() +
+                             ")");
+      }
+    }
+  }
+  tank::validate(config);  // TankConfigError → ValueError naming the setting
   return config;
+}
+
+py::list tank_field_list() {
+  py::list fields;
+  tank::for_each_tank_field([&](const auto& setting) {
+    using Value = typename std::remove_cvref_t<decltype(setting)>::value_type;
+    py::dict field;
+    field["key"] = std::string(setting.key);
+    field["flag"] = std::string(setting.flag);
+    field["unit"] = std::string(setting.unit);
+    field["help"] = std::string(setting.help);
+    field["kind"] = kind_of<Value>();
+    field["default"] = python_value(setting.default_value());
+    fields.append(field);
+  });
+  return fields;
+}
+
+std::string tank_keywords_doc() {
+  std::string doc;
+  tank::for_each_tank_field([&](const auto& setting) {
+    doc += "  " + std::string(setting.key) + (setting.unit.empty() ? "" : " [" + std::string(setting.unit) + "]") +
+           " (default " + repr_text(python_value(setting.default_value())) + "): " + std::string(setting.help) + "\n";
+  });
+  return doc;
 }
 
 std::vector<tank::TankPort> tank_ports_of(const py::handle& ports) {

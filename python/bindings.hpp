@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tank/energy_tank.hpp"
+#include "tank/tank_fields.hpp"
 #include "tank/tank_ports.hpp"
 
 namespace etank::python {
@@ -23,20 +24,25 @@ DoubleArray as_vector(const py::handle& value, const char* what);
 std::span<const double> span_of(const DoubleArray& array);
 py::array_t<double> copy_of(std::span<const double> values);
 
-// Every field of tank::TankConfig, as keyword arguments (validated by the tank: std::invalid_argument →
-// ValueError naming the field).
-struct TankArguments {
-  double initial_energy_j = 1.0;
-  double threshold_j = 0.0;
-  std::string rule = "no_refill";
-  std::optional<double> max_energy_j;
-  double smooth_band_j = 0.0;
-  std::string smooth_profile = "cosine";
-  std::optional<double> power_limit_w;
-  std::optional<double> refill_stop_j;
-};
+// The tank's settings (tank/tank_fields.hpp) from keyword arguments named by their keys: each checked for its
+// kind (a number, None or a number, a choice's name: ValueError naming the keyword), then the whole by
+// tank::validate (TankConfigError, a ValueError naming the setting). A keyword outside the list is a TypeError
+// listing the list, as Python's own for an unexpected keyword. `caller` names the function in that message.
+tank::TankConfig tank_config_of(const py::dict& keywords, const char* caller);
+// The list for Python: one dict per setting, {key, flag, unit, help, kind, default} (etank.tank_fields()), kind
+// "number", "optional number" or "choice".
+py::list tank_field_list();
+// A setting's value as Python sees it: a float, None or a float, a choice's name.
+py::object python_value(double value);
+py::object python_value(const std::optional<double>& value);
+template <class Choice>
+  requires tank::is_tank_choice<Choice>
+py::object python_value(Choice value) {
+  return py::str(std::string(tank::to_string(value)));
+}
+// "KEY [UNIT] (default D): HELP" for every setting, one per line: the keywords' part of a docstring.
+std::string tank_keywords_doc();
 
-tank::TankConfig tank_config(const TankArguments& a);
 // Ports as the CLI's text ("arm:7@50,gripper:2") or as a list of (name, dofs[, power_limit_w]) tuples.
 std::vector<tank::TankPort> tank_ports_of(const py::handle& ports);
 

@@ -189,7 +189,7 @@ class Env {
   FrameFigures figures_;
 };
 
-std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_mode, const TankArguments& tank,
+std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_mode, const py::dict& tank,
                               const py::object& tank_ports, std::optional<int> max_episode_steps,
                               std::optional<std::string> force, std::optional<std::string> periodic_force,
                               double passivity_tolerance_j, std::optional<std::string> model_file,
@@ -197,7 +197,7 @@ std::unique_ptr<Env> make_env(const std::string& name, const std::string& tank_m
   stack::EnvConfig config;
   config.name = name;
   config.tank_mode = core::parse_tank_mode(tank_mode);
-  config.tank = tank_config(tank);
+  config.tank = tank_config_of(tank, "make");
   if (!tank_ports.is_none()) config.tank_ports = tank_ports_of(tank_ports);
   if (force) config.force_field = wrappers::parse_force_field(*force);
   if (periodic_force) config.periodic_force = wrappers::parse_periodic_force(*periodic_force);
@@ -231,27 +231,20 @@ void bind_envs(py::module_& m) {
 
   m.def(
       "make_env",
-      [](const std::string& name, const std::string& tank_mode, double initial_energy_j, double threshold_j,
-         const std::string& rule, std::optional<double> max_energy_j, double smooth_band_j,
-         const std::string& smooth_profile, std::optional<double> power_limit_w, std::optional<double> refill_stop_j,
-         const py::object& tank_ports, std::optional<int> max_episode_steps, std::optional<std::string> force,
+      [](const std::string& name, const std::string& tank_mode, const py::dict& tank, const py::object& tank_ports, std::optional<int> max_episode_steps, std::optional<std::string> force,
          std::optional<std::string> periodic_force, double passivity_tolerance_j,
          std::optional<std::string> model_file, std::optional<std::pair<int, int>> render_size,
          const std::string& camera, bool render_overlay) {
         std::optional<RenderOptions> rendering;
         if (render_size) rendering = RenderOptions{{render_size->first, render_size->second}, camera, render_overlay};
-        return make_env(name, tank_mode,
-                            {initial_energy_j, threshold_j, rule, max_energy_j, smooth_band_j, smooth_profile,
-                             power_limit_w, refill_stop_j},
-                            tank_ports, max_episode_steps, std::move(force), std::move(periodic_force),
+        return make_env(name, tank_mode, tank, tank_ports, max_episode_steps, std::move(force), std::move(periodic_force),
                             passivity_tolerance_j, std::move(model_file), rendering);
       },
-      py::kw_only(), py::arg("name"), py::arg("tank_mode"), py::arg("initial_energy_j"), py::arg("threshold_j"),
-      py::arg("rule"), py::arg("max_energy_j"), py::arg("smooth_band_j"), py::arg("smooth_profile"),
-      py::arg("power_limit_w"), py::arg("refill_stop_j"), py::arg("tank_ports"), py::arg("max_episode_steps"),
+      py::kw_only(), py::arg("name"), py::arg("tank_mode"), py::arg("tank"), py::arg("tank_ports"),
+      py::arg("max_episode_steps"),
       py::arg("force"), py::arg("periodic_force"), py::arg("passivity_tolerance_j"), py::arg("model_file"),
       py::arg("render_size"), py::arg("camera"), py::arg("render_overlay"),
-      "An environment stack; with render_size (width, height) it renders frames (render()) from `camera` "
+      "An environment stack; tank: the tank's settings by key (etank.tank_fields()); with render_size (width, height) it renders frames (render()) from `camera` "
       "(empty: the model's first), with the tank gauge and the step's energy over them if render_overlay.");
   m.def("env_names", &stack::known_env_names);
   m.def("tank_modes", [] {

@@ -104,13 +104,6 @@ void bind_tanks(py::module_& m) {
       .value("no_refill", tank::UpdateRule::no_refill)
       .value("exact", tank::UpdateRule::exact);
 
-  // The tank's keyword arguments, shared by EnergyTank and MultiPortTank.
-  const auto tank_arguments = [](double initial_energy_j, double threshold_j, std::string rule,
-                                 std::optional<double> max_energy_j, double smooth_band_j, std::string smooth_profile,
-                                 std::optional<double> power_limit_w, std::optional<double> refill_stop_j) {
-    return tank_config({initial_energy_j, threshold_j, std::move(rule), max_energy_j, smooth_band_j,
-                            std::move(smooth_profile), power_limit_w, refill_stop_j});
-  };
   const auto config_properties = [](auto& cls) {
     using Tank = typename std::remove_reference_t<decltype(cls)>::type;
     cls.def_property_readonly("level", &Tank::level, "e_k [J]")
@@ -119,15 +112,6 @@ void bind_tanks(py::module_& m) {
         .def_property_readonly("depleted", &Tank::depleted, "level <= threshold")
         .def_property_readonly("gate_factor", [](const Tank& t) { return t.gate_factor(); },
                                "σ(e) ∈ [0, 1]: the share of the torque the level lets through (before power limits)")
-        .def_property_readonly("initial_energy_j", [](const Tank& t) { return t.config().initial_energy_j; })
-        .def_property_readonly("threshold_j", [](const Tank& t) { return t.config().threshold_j; })
-        .def_property_readonly("rule", [](const Tank& t) { return std::string(tank::to_string(t.config().rule)); })
-        .def_property_readonly("max_energy_j", [](const Tank& t) { return t.config().max_energy_j; })
-        .def_property_readonly("smooth_band_j", [](const Tank& t) { return t.config().smooth_band_j; })
-        .def_property_readonly("smooth_profile",
-                               [](const Tank& t) { return std::string(tank::to_string(t.config().smooth_profile)); })
-        .def_property_readonly("power_limit_w", [](const Tank& t) { return t.config().power_limit_w; })
-        .def_property_readonly("refill_stop_j", [](const Tank& t) { return t.config().refill_stop_j; })
         .def_property_readonly(
             "fault",
             [](const Tank& t) -> std::optional<std::string> {
@@ -138,6 +122,13 @@ void bind_tanks(py::module_& m) {
             "then raises ValueError until reset()")
         .def_property_readonly("fault_count", &Tank::fault_count, "faults latched since construction")
         .def("reset", &Tank::reset, "back to e0, every book empty, a latched fault cleared");
+    // Every setting, read back under its keyword (tank/tank_fields.hpp).
+    tank::for_each_tank_field([&cls](const auto& setting) {
+      const auto member = setting.member;
+      cls.def_property_readonly(std::string(setting.key).c_str(),
+                                [member](const Tank& t) { return python_value(t.config().*member); },
+                                std::string(setting.help).c_str());
+    });
   };
   const char* gate_doc =
       "w̄ = α·w (a new array): α = σ(e), 1 above the band and 0 once the level is at or below the threshold, "
@@ -146,17 +137,10 @@ void bind_tanks(py::module_& m) {
 
   py::class_<tank::EnergyTank> energy_tank(m, "EnergyTank");
   energy_tank
-      .def(py::init([tank_arguments](double initial_energy_j, double threshold_j, const std::string& rule,
-                                     std::optional<double> max_energy_j, double smooth_band_j,
-                                     const std::string& smooth_profile, std::optional<double> power_limit_w,
-                                     std::optional<double> refill_stop_j) {
-             return tank::EnergyTank(tank_arguments(initial_energy_j, threshold_j, rule, max_energy_j, smooth_band_j,
-                                                    smooth_profile, power_limit_w, refill_stop_j));
+      .def(py::init([](const py::kwargs& settings) {
+             return tank::EnergyTank(tank_config_of(settings, "EnergyTank"));
            }),
-           py::kw_only(), py::arg("initial_energy_j") = 1.0, py::arg("threshold_j") = 0.0,
-           py::arg("rule") = "no_refill", py::arg("max_energy_j") = py::none(), py::arg("smooth_band_j") = 0.0,
-           py::arg("smooth_profile") = "cosine", py::arg("power_limit_w") = py::none(),
-           py::arg("refill_stop_j") = py::none())
+           ("One tank port. Keywords, each a setting of the tank:\n" + tank_keywords_doc()).c_str())
       .def("gate", &gated<tank::EnergyTank>, py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
       .def("update", &updated<tank::EnergyTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
           "Accounts one interval with w held constant; returns the energy that left the tank [J]")
@@ -166,21 +150,15 @@ void bind_tanks(py::module_& m) {
 
   py::class_<tank::MultiPortTank> multi_port_tank(m, "MultiPortTank");
   multi_port_tank
-      .def(py::init([tank_arguments](const py::handle& ports, double initial_energy_j, double threshold_j,
-                                     const std::string& rule, std::optional<double> max_energy_j,
-                                     double smooth_band_j, const std::string& smooth_profile,
-                                     std::optional<double> power_limit_w, std::optional<double> refill_stop_j) {
-             return tank::MultiPortTank(tank_arguments(initial_energy_j, threshold_j, rule, max_energy_j,
-                                                       smooth_band_j, smooth_profile, power_limit_w, refill_stop_j),
-                                        tank_ports_of(ports));
+      .def(py::init([](const py::handle& ports, const py::kwargs& settings) {
+             return tank::MultiPortTank(tank_config_of(settings, "MultiPortTank"), tank_ports_of(ports));
            }),
-           py::arg("ports"), py::kw_only(), py::arg("initial_energy_j") = 1.0, py::arg("threshold_j") = 0.0,
-           py::arg("rule") = "no_refill", py::arg("max_energy_j") = py::none(), py::arg("smooth_band_j") = 0.0,
-           py::arg("smooth_profile") = "cosine", py::arg("power_limit_w") = py::none(),
-           py::arg("refill_stop_j") = py::none(),
-           "Several named ports sharing one level: ports as the CLI's text ('arm:7@50,gripper:2') or a list of "
-           "(name, dofs[, power_limit_w]); the torque vector is the ports' slices in order. power_limit_w "
-           "bounds their sum.")
+           py::arg("ports"),
+           ("Several named ports sharing one level: ports as the CLI's text ('arm:7@50,gripper:2') or a list of "
+            "(name, dofs[, power_limit_w]); the torque vector is the ports' slices in order. power_limit_w "
+            "bounds their sum. Keywords, each a setting of the shared tank:\n" +
+            tank_keywords_doc())
+               .c_str())
       .def("gate", &gated<tank::MultiPortTank>, py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
       .def("update", &updated<tank::MultiPortTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
            "Accounts one interval with w held constant, each port's slice in its own books and the tank's; "
@@ -212,6 +190,9 @@ void bind_tanks(py::module_& m) {
       .def_property_readonly("task_energy_j", &tank::TaskEnergyEstimator::task_energy_j)
       .def_property_readonly("mean_j", &tank::TaskEnergyEstimator::mean_j)
       .def_property_readonly("p95_j", &tank::TaskEnergyEstimator::p95_j);
+  m.def("tank_fields", &tank_field_list,
+        "The tank's settings, one dict each: key (the keyword, and the YAML key under tank:), flag (the CLI's), "
+        "unit, help, kind ('number', 'optional number', 'choice') and default");
   m.def("initial_energy_above", &tank::initial_energy_above, py::arg("task_energy_j"), py::arg("relative_margin"),
         "e* · (1 + margin): a tank initialised slightly above the task energy");
 }

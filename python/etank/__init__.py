@@ -35,6 +35,7 @@ from ._etank import (  # noqa: F401  (the public names)
     env_names,
     initial_energy_above,
     initialize_process,
+    tank_fields,
     tank_modes,
 )
 from .envs import Env, gymnasium_id, make, register_gymnasium_ids  # noqa: F401
@@ -56,5 +57,6 @@ __all__ = [
     "initialize_process",
     "make",
     "register_gymnasium_ids",
+    "tank_fields",
     "tank_modes",
 ]

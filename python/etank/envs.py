@@ -181,10 +181,12 @@ class Env(_Base):
         return f"etank.Env({self.name!r}, obs={self.observation_size}, act={self.action_size})"
 
 
+# The tank's settings: the one list of tank/tank_fields.hpp (key, unit, default, kind), as EnergyTank's keywords.
+_TANK_FIELDS = _etank.tank_fields()
+
 # make()'s keywords beside the name, with their defaults (make's docstring says what each means).
 _MAKE_DEFAULTS = {
-    "tank_mode": "off", "initial_energy_j": None, "threshold_j": 0.0, "rule": "no_refill", "max_energy_j": None,
-    "smooth_band_j": 0.0, "smooth_profile": "cosine", "power_limit_w": None, "refill_stop_j": None,
+    "tank_mode": "off", **{field["key"]: field["default"] for field in _TANK_FIELDS},
     "tank_ports": None, "max_episode_steps": None, "force": None, "periodic_force": None,
     "passivity_tolerance_j": 1e-6, "model_file": None, "render_mode": None, "render_size": _DEFAULT_RENDER_SIZE,
     "camera": None, "render_overlay": True,
@@ -196,10 +198,9 @@ def make(name="pendulum", **options):
     off (ê measured, no gate), inference (gate), extended_termination, extended_state.
 
     Keywords (defaults in brackets); anything else, or a value of the wrong kind, is a ValueError:
-      tank_mode ["off"]; initial_energy_j: e0 [J] [effectively unlimited, 1e12 J, as in the CLI, so that only a
-      budget given on purpose can deplete]; threshold_j: ε [0]; rule ["no_refill"]; max_energy_j [None];
-      smooth_band_j / smooth_profile [0, "cosine"]: fade the torque out over [ε, ε + b]; power_limit_w: P_max [W]
-      [None]; refill_stop_j [None]: the exact rule. These are EnergyTank's and the CLI's --tank-* flags.
+      tank_mode ["off"]; the tank's settings, EnergyTank's keywords and the CLI's --tank-* flags, with the same
+      defaults (etank.tank_fields() lists them; initial_energy_j, e0, is effectively unlimited, 1e12 J, so that
+      only a budget given on purpose can deplete).
       tank_ports [None]: named ports over the environment's joint groups, as the CLI's text ("arm:7@50,gripper:2")
       or a list of (name, dofs[, power_limit_w]); info["port_energy_spent_j"] then holds each port's ê.
       max_episode_steps [the task's]: etank's time limit. force / periodic_force [None]: the CLI's --force /
@@ -276,21 +277,24 @@ def _spec_kwargs(name, options):
 
 def _core_arguments(name, s):
     """make()'s settings as _etank.make_env's arguments, each checked for its kind (ValueError naming it)."""
-    initial_energy_j = 1e12 if s["initial_energy_j"] is None else s["initial_energy_j"]
     rendering = _render_mode(s["render_mode"]) is not None
     return dict(
         name=_text(name, "name"), tank_mode=_text(s["tank_mode"], "tank_mode"),
-        initial_energy_j=_number(initial_energy_j, "initial_energy_j"),
-        threshold_j=_number(s["threshold_j"], "threshold_j"), rule=_text(s["rule"], "rule"),
-        max_energy_j=_optional(_number, s, "max_energy_j"), smooth_band_j=_number(s["smooth_band_j"], "smooth_band_j"),
-        smooth_profile=_text(s["smooth_profile"], "smooth_profile"),
-        power_limit_w=_optional(_number, s, "power_limit_w"), refill_stop_j=_optional(_number, s, "refill_stop_j"),
+        tank={field["key"]: _TANK_KIND_CHECKS[field["kind"]](s, field["key"]) for field in _TANK_FIELDS},
         tank_ports=s["tank_ports"], max_episode_steps=_optional(_count, s, "max_episode_steps"),
         force=_optional(_text, s, "force"), periodic_force=_optional(_text, s, "periodic_force"),
         passivity_tolerance_j=_number(s["passivity_tolerance_j"], "passivity_tolerance_j"),
         model_file=_optional(_path, s, "model_file"),
         render_size=_render_size(s["render_size"]) if rendering else None,
         camera=_optional(_text, s, "camera") or "", render_overlay=_flag(s["render_overlay"], "render_overlay"))
+
+
+# Each kind of tank setting, checked as make() checks its other keywords (ValueError naming the keyword).
+_TANK_KIND_CHECKS = {
+    "number": lambda s, key: _number(s[key], key),
+    "optional number": lambda s, key: _optional(_number, s, key),
+    "choice": lambda s, key: _text(s[key], key),
+}
 
 
 def _render_mode(value):
