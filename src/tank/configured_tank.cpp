@@ -5,15 +5,16 @@
 namespace etank::tank {
 namespace {
 
-std::variant<EnergyTank, MultiPortTank> make_tank(const TankConfig& config, std::vector<TankPort> ports) {
-  if (ports.empty()) return EnergyTank(config);
-  return MultiPortTank(config, std::move(ports));
+std::variant<EnergyTank, MultiPortTank> make_tank(const TankConfig& config, std::vector<TankPort> ports,
+                                                  double tick_period_s) {
+  if (ports.empty()) return EnergyTank(config, tick_period_s);
+  return MultiPortTank(config, std::move(ports), tick_period_s);
 }
 
 }  // namespace
 
-ConfiguredTank::ConfiguredTank(const TankConfig& config, std::vector<TankPort> ports)
-    : tank_(make_tank(config, std::move(ports))),
+ConfiguredTank::ConfiguredTank(const TankConfig& config, std::vector<TankPort> ports, double tick_period_s)
+    : tank_(make_tank(config, std::move(ports), tick_period_s)),
       has_power_limit_(plain() ? config.power_limit_w.has_value() : multi()->has_power_limit()) {}
 
 void ConfiguredTank::reset() noexcept {

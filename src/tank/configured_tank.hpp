@@ -25,8 +25,9 @@ namespace etank::tank {
 class ConfiguredTank {
  public:
   /// ports empty: an EnergyTank of `config`; else a MultiPortTank with `config` shared by the ports.
-  /// \throws std::invalid_argument as validate(TankConfig) and validate_ports().
-  explicit ConfiguredTank(const TankConfig& config, std::vector<TankPort> ports = {});
+  /// tick_period_s: T [s], the interval each update accounts (needed by a recharge only: energy_tank.hpp).
+  /// \throws std::invalid_argument as validate(TankConfig), validate_ports() and the tanks' constructors.
+  explicit ConfiguredTank(const TankConfig& config, std::vector<TankPort> ports = {}, double tick_period_s = 0.0);
 
   /// Named ports: 0 for the plain tank.
   std::size_t port_count() const noexcept { return multi() ? multi()->port_count() : 0; }
@@ -68,7 +69,12 @@ class ConfiguredTank {
   double level() const noexcept { return plain() ? plain()->level() : multi()->level(); }  ///< e_k [J]
   double level_change_j() const noexcept { return books().change_j(); }  ///< e_k − e0 [J], exact
   double spent() const noexcept { return books().spent_j(); }            ///< ê_k [J]
-  double refilled() const noexcept { return books().refilled_j(); }      ///< [J]
+  double refilled() const noexcept { return books().refilled_j(); }      ///< [J], recharge included
+  /// The recharge booked since reset() [J] (a part of refilled(); 0 without one).
+  double recharged() const noexcept { return plain() ? plain()->recharged() : multi()->recharged(); }
+  EnergyBooks::Quanta recharged_quanta() const noexcept {  ///< exact
+    return plain() ? plain()->recharged_quanta() : multi()->recharged_quanta();
+  }
   const EnergyBooks& books() const noexcept { return plain() ? plain()->books() : multi()->books(); }
   bool depleted() const noexcept { return plain() ? plain()->depleted() : multi()->depleted(); }  ///< e_k <= ε
   const TankConfig& config() const noexcept { return plain() ? plain()->config() : multi()->config(); }

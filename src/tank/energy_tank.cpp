@@ -58,10 +58,21 @@ void validate(const TankConfig& c) {
     refuse_setting("initial_energy_j", c.initial_energy_j,
                    "must exceed threshold_j = " + number(c.threshold_j) + ": the tank would start depleted");
   }
+  if (!std::isfinite(c.recharge_w) || c.recharge_w < 0.0) {
+    refuse_setting("recharge_w", c.recharge_w, "must be a finite power >= 0 W");
+  }
+  const bool recharging = c.recharge_w > 0.0;
+  if (recharging && !c.max_energy_j) {
+    refuse_setting("recharge_w", c.recharge_w, "needs max_energy_j, the capacity e_max it recharges up to");
+  }
   if (c.max_energy_j) {
     const double e_max = *c.max_energy_j;
-    if (c.rule != UpdateRule::exact) {
-      refuse_setting("max_energy_j", e_max, "is only meaningful with the exact rule (no_refill never refills)");
+    if (c.rule != UpdateRule::exact && !recharging) {
+      refuse_setting("max_energy_j", e_max,
+                     "is only meaningful with the exact rule or a recharge (no_refill never refills)");
+    }
+    if (recharging && !(e_max <= EnergyBooks::kMaxBookingJ)) {
+      refuse_setting("max_energy_j", e_max, "must be <= 2^62 J with a recharge (the books' capacity)");
     }
     if (!std::isfinite(e_max) || e_max < c.initial_energy_j) {
       refuse_setting("max_energy_j", e_max,
@@ -95,12 +106,25 @@ double accepted_refill_j(const TankConfig& c, double level_j, double offered_j) 
   return offered_j;
 }
 
-EnergyTank::EnergyTank(const TankConfig& config)
+detail::Charger make_charger(const TankConfig& config, double tick_period_s) {
+  if (!(config.recharge_w > 0.0)) return {};
+  if (!(std::isfinite(tick_period_s) && tick_period_s > 0.0)) {
+    fail("tank recharge_w = " + number(config.recharge_w) + " needs the tick period T > 0 s at construction (got " +
+         number(tick_period_s) + "): the interval each update accounts");
+  }
+  if (!EnergyBooks::bookable(config.recharge_w * tick_period_s)) {
+    fail("tank recharge_w = " + number(config.recharge_w) + ": P_in·T beyond 2^62 J per tick");
+  }
+  return detail::Charger(config.recharge_w, tick_period_s, config.initial_energy_j, *config.max_energy_j);
+}
+
+EnergyTank::EnergyTank(const TankConfig& config, double tick_period_s)
     : config_(config),
       level_gate_(config.threshold_j, config.smooth_band_j, config.smooth_profile),
       level_j_(config.initial_energy_j),
       band_offset_j_(level_gate_.band_offset(config.initial_energy_j)) {
   validate(config_);
+  charger_ = make_charger(config_, tick_period_s);
 }
 
 TickStatus EnergyTank::refuse(TickStatus fault, std::span<double> out) noexcept {
@@ -193,6 +217,7 @@ TankUpdate EnergyTank::update_with_displacement(std::span<const double> w,
 }
 
 TankUpdate EnergyTank::account(double work_j) noexcept {
+  if (charger_.on()) return account_recharging(work_j);
   if (work_j >= 0.0) {
     const EnergyBooks::Booking outflow = EnergyBooks::outflow_unchecked(work_j);  // |work_j| <= 2⁶² J
     if (!books_.try_draw(outflow)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
@@ -215,7 +240,31 @@ TankUpdate EnergyTank::account(double work_j) noexcept {
   return {TickStatus::ok, -inflow.joules};
 }
 
+TankUpdate EnergyTank::account_recharging(double work_j) noexcept {
+  // The interval's flow as account() books it, then the charge from the level it leaves; every booking is
+  // converted and checked before any book takes a quantum (a fault books nothing).
+  EnergyBooks::Booking outflow{0, 0.0};
+  EnergyBooks::Booking inflow{0, 0.0};
+  if (work_j >= 0.0) {
+    outflow = EnergyBooks::outflow_unchecked(work_j);  // |work_j| <= 2⁶² J
+  } else if (const double accepted_j = accepted_refill_j(config_, level_j_, -work_j); accepted_j > 0.0) {
+    inflow = EnergyBooks::inflow_unchecked(accepted_j);  // <= −work_j
+  }
+  const EnergyBooks::Booking charge = charger_.charge(books_.change_quanta() - outflow.quanta + inflow.quanta);
+  const EnergyBooks::Booking refill{inflow.quanta + charge.quanta, inflow.joules + charge.joules};
+  if (!books_.can_draw(outflow) || !books_.can_refill(refill)) [[unlikely]] {
+    return refuse_update(TickStatus::fault_overflow);
+  }
+  const bool booked = books_.try_draw(outflow) && books_.try_refill(refill);  // both checked just above
+  (void)booked;
+  recharged_quanta_ += charge.quanta;
+  level_j_ = config_.initial_energy_j + books_.change_j();
+  band_offset_j_ = level_gate_.band_offset(level_j_);  // re-anchored, as after any refill
+  return {TickStatus::ok, outflow.joules - inflow.joules};
+}
+
 void EnergyTank::reset() noexcept {
+  recharged_quanta_ = 0;
   level_j_ = config_.initial_energy_j;
   band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();

@@ -42,6 +42,17 @@
 //                   interval's start is below refill_stop_j and refused whole at or above it (the
 //                   σ-switch of tank-based UAV and QP controllers); what is accepted is then saturated at
 //                   e_max: inflow = min(offered, e_max − level), so the level never exceeds e_max.
+//   recharging      a battery with a charger, with either rule: after each tick's flows the tank gains
+//                   min(P_in·T, e_max − e), P_in = recharge_w [W] and e_max = max_energy_j (required), T the
+//                   tick's period. The update has no dt of its own, so T is settled at construction
+//                   (tick_period_s: the period the loop runs the update at, a simulator's physics step). The
+//                   charge is booked as a refill, in quanta (the exact level never passes e_max), and counted
+//                   apart (recharged()); update() returns the port's flow without it. Over any window of W
+//                   seconds the energy that leaves through the port (ê minus the port's accepted refills) is
+//                   e_start − e_end + charge <= e_max − e_end + P_in·W, and e_end >= ε − one tick's outflow
+//                   (the overshoot above): <= e_max + P_in·W whenever the level stays >= 0 (ε >= the largest
+//                   tick's outflow), at every instant, in training and in inference. P_in = 0: off, and the
+//                   tank is the plain one bit for bit (the update takes one predicted branch more).
 //   band level      inside a band σ changes every tick, so its input is on the tick's dependency chain
 //                   level → σ → w̄ → wᵀΔq → level. The exact level comes out of the books' 128-bit integers
 //                   (a conversion each way, ≈ 25 cycles); the band's profile therefore reads a level tracked
@@ -62,6 +73,7 @@
 #include <string>
 #include <string_view>
 
+#include "tank/detail/charger.hpp"
 #include "tank/detail/fault_latch.hpp"
 #include "tank/detail/level_gate.hpp"
 #include "tank/energy_books.hpp"
@@ -93,12 +105,16 @@ struct TankConfig {
   double initial_energy_j = 1e12;
   double threshold_j = 0.0;              ///< ε [J], finite, >= 0
   UpdateRule rule = UpdateRule::no_refill;
-  std::optional<double> max_energy_j;    ///< e_max [J]: saturation of refills; exact rule only, >= e0
+  /// e_max [J], >= e0: what refills (exact rule) and the recharge fill the tank up to; with the no_refill
+  /// rule only for a recharge, which needs it.
+  std::optional<double> max_energy_j;
   double smooth_band_j = 0.0;            ///< b [J], finite, >= 0: the torque fades out over [ε, ε + b]
   GateProfile smooth_profile = GateProfile::cosine;  ///< the band's shape (unused when b = 0)
   std::optional<double> power_limit_w;   ///< P_max [W], finite, > 0: the gate then needs the joint velocity
   std::optional<double> refill_stop_j;   ///< refills stop at or above this level [J]; exact rule only,
                                          ///< > ε and <= e_max if both are set
+  /// P_in [W], finite, >= 0: the recharge per tick P_in·T up to e_max (header: recharging); 0: off.
+  double recharge_w = 0.0;
 
   bool operator==(const TankConfig&) const = default;
 };
@@ -123,7 +139,8 @@ class TankConfigError : public std::invalid_argument {
 /// Checks a config without building a tank.
 /// \throws TankConfigError naming the field and its value when the config is unusable: negative or
 /// non-finite energies, e0 <= ε (the tank would start depleted), e_max < e0, or e_max given with the
-/// no_refill rule (where the level can never rise, so a bound would be meaningless); a negative or
+/// no_refill rule and no recharge (where the level can never rise, so a bound would be meaningless); a
+/// recharge that is negative, not finite, without e_max or with e_max beyond the books' 2⁶² J; a negative or
 /// non-finite band, a power limit that is not a finite positive power, a refill stop with the no_refill rule,
 /// at or below ε, or above e_max.
 void validate(const TankConfig& config);
@@ -141,8 +158,11 @@ double accepted_refill_j(const TankConfig& config, double level_j, double offere
 /// (docs/results/tank-bench/).
 class EnergyTank {
  public:
-  /// \throws std::invalid_argument as validate().
-  explicit EnergyTank(const TankConfig& config);
+  /// tick_period_s: T [s], the interval each update accounts (the loop's period, e.g. a simulator's physics
+  /// step): what a recharging tank gains P_in·T per tick over; unused, and may be 0, without a recharge.
+  /// \throws std::invalid_argument as validate(), and for a recharge without a finite T > 0 (or P_in·T
+  /// beyond 2⁶² J).
+  explicit EnergyTank(const TankConfig& config, double tick_period_s = 0.0);
 
   /// eq:tanksCheck, smoothed over the band if b > 0: writes w̄ = σ(e)·w into w_bar (w itself while the level
   /// is above the band, +0.0 once level <= ε). w [N·m or N], w_bar of the same size; w and w_bar may be the
@@ -181,7 +201,11 @@ class EnergyTank {
   double level() const noexcept { return level_j_; }                    ///< e_k [J]
   double level_change_j() const noexcept { return books_.change_j(); }  ///< e_k − e0 [J], exact (no e0 in it)
   double spent() const noexcept { return books_.spent_j(); }            ///< ê_k [J]: sum of the energy that left
-  double refilled() const noexcept { return books_.refilled_j(); }  ///< sum of accepted refills [J] (0: no_refill)
+  /// Sum of accepted refills [J], the recharge included (0: no_refill without a recharge).
+  double refilled() const noexcept { return books_.refilled_j(); }
+  /// The recharge booked since reset() [J], a part of refilled(): exactly recharged_quanta() quanta.
+  double recharged() const noexcept { return EnergyBooks::to_joules(recharged_quanta_); }
+  EnergyBooks::Quanta recharged_quanta() const noexcept { return recharged_quanta_; }  ///< exact
   const EnergyBooks& books() const noexcept { return books_; }      ///< the exact books behind the three above
   bool depleted() const noexcept { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε: nothing passes
   const TankConfig& config() const noexcept { return config_; }
@@ -202,6 +226,7 @@ class EnergyTank {
   [[gnu::cold, gnu::noinline]] TickStatus refuse(TickStatus fault, std::span<double> out) noexcept;
   [[gnu::cold, gnu::noinline]] TankUpdate refuse_update(TickStatus fault) noexcept;  // books nothing
   TankUpdate account(double work_j) noexcept;  // applies the update rule to wᵀΔq, |wᵀΔq| <= 2⁶² J
+  TankUpdate account_recharging(double work_j) noexcept;  // account() with the charger (header: recharging)
 
   TankConfig config_;
   detail::LevelGate level_gate_;
@@ -209,6 +234,12 @@ class EnergyTank {
   double level_j_;       // e0 + books_.change_j(), kept for the gate's ends and depleted()
   double band_offset_j_;  // the band level (header) minus the profile's origin (LevelGate::band_offset)
   detail::FaultLatch latch_;
+  detail::Charger charger_;                 // off unless recharge_w > 0
+  EnergyBooks::Quanta recharged_quanta_ = 0;  // the charger's part of books_.refilled_quanta()
 };
+
+/// The charger a config and tick period make, checked: off without a recharge. \throws std::invalid_argument
+/// for a recharge without a finite T > 0 or with P_in·T beyond 2⁶² J. (Shared by the tanks' constructors.)
+detail::Charger make_charger(const TankConfig& config, double tick_period_s);
 
 }  // namespace etank::tank

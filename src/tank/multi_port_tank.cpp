@@ -16,12 +16,13 @@ namespace {
 
 }  // namespace
 
-MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports)
+MultiPortTank::MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports, double tick_period_s)
     : config_(shared),
       level_gate_(shared.threshold_j, shared.smooth_band_j, shared.smooth_profile),
       level_j_(shared.initial_energy_j),
       band_offset_j_(level_gate_.band_offset(shared.initial_energy_j)) {
   validate(config_);
+  charger_ = make_charger(config_, tick_period_s);
   try {
     validate_ports(ports);
   } catch (const std::invalid_argument& error) {
@@ -209,7 +210,7 @@ TankUpdate MultiPortTank::account(PortWork port_work, FaultCause fault_cause) no
       offered_j -= work_j;
     }
   }
-  if (offered_j == 0.0) {
+  if (offered_j == 0.0 && !charger_.on()) {
     // The tank's books first: they check the capacity for every port's (each port's spent is a part of the
     // tank's), and the level does not wait for the ports' books. A sum past 2⁶² J books nothing anywhere.
     if (!books_.try_draw(drawn)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
@@ -219,7 +220,7 @@ TankUpdate MultiPortTank::account(PortWork port_work, FaultCause fault_cause) no
     band_offset_j_ = offset_before_j - outflow_j;
     return {TickStatus::ok, drawn.joules};
   }
-  return account_with_refill(drawn, offered_j);
+  return account_with_refill(drawn, offered_j);  // with the charge, if recharging
 }
 
 TankUpdate MultiPortTank::account_with_refill(EnergyBooks::Booking drawn, double offered_j) noexcept {
@@ -229,7 +230,7 @@ TankUpdate MultiPortTank::account_with_refill(EnergyBooks::Booking drawn, double
   if (!books_.can_draw(drawn)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
   const double level_after_outflows_j =
       config_.initial_energy_j + EnergyBooks::to_joules(books_.change_quanta() - drawn.quanta);
-  double accepted_j = accepted_refill_j(config_, level_after_outflows_j, offered_j);
+  double accepted_j = offered_j > 0.0 ? accepted_refill_j(config_, level_after_outflows_j, offered_j) : 0.0;
   EnergyBooks::Booking credited{0, 0.0};
   for (Port& port : ports_) {
     port.inflow = {0, 0.0};
@@ -239,9 +240,17 @@ TankUpdate MultiPortTank::account_with_refill(EnergyBooks::Booking drawn, double
     port.inflow = EnergyBooks::inflow_unchecked(inflow_j);  // <= −work_j <= 2⁶² J
     credited.quanta += port.inflow.quanta;
   }
-  if (!books_.can_refill(credited)) [[unlikely]] return refuse_update(TickStatus::fault_overflow);
+  // The charger's share, from the level the ports' flows leave; in the tank's books only (header).
+  const EnergyBooks::Booking charge = charger_.on()
+                                          ? charger_.charge(books_.change_quanta() - drawn.quanta + credited.quanta)
+                                          : EnergyBooks::Booking{0, 0.0};
+  if (!books_.can_refill({credited.quanta + charge.quanta, 0.0})) [[unlikely]] {
+    return refuse_update(TickStatus::fault_overflow);
+  }
   books_.draw_part(drawn);  // checked above
   books_.refill_part(credited);
+  books_.refill_part(charge);
+  recharged_quanta_ += charge.quanta;
   double net_j = drawn.joules;
   for (Port& port : ports_) {
     port.books.draw_part(port.outflow);
@@ -254,6 +263,7 @@ TankUpdate MultiPortTank::account_with_refill(EnergyBooks::Booking drawn, double
 }
 
 void MultiPortTank::reset() noexcept {
+  recharged_quanta_ = 0;
   level_j_ = config_.initial_energy_j;
   band_offset_j_ = level_gate_.band_offset(config_.initial_energy_j);
   books_.reset();

@@ -20,6 +20,10 @@
 // wait for the ports': if that sum exceeds P_max T, every port's factor is multiplied by the one ratio that
 // brings it to P_max T. The bound stated in gate_shaping.hpp holds for each port and for the sum.
 //
+// Recharging (energy_tank.hpp): the charge of each tick, min(P_in·T, e_max − e) from the level after the
+// ports' flows, is booked in the tank's books only — it comes through no port — so the ports' refills add up
+// to the tank's minus recharged(), exactly.
+//
 // Books are exact (tank/energy_books.hpp): the ports' books add up to the tank's to the quantum. Nothing
 // allocates after construction. The tick never throws: faults are statuses and latch, as an EnergyTank's
 // (tank/energy_tank.hpp, tank/tick_status.hpp).
@@ -32,6 +36,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tank/detail/charger.hpp"
 #include "tank/detail/fault_latch.hpp"
 #include "tank/detail/level_gate.hpp"
 #include "tank/energy_tank.hpp"
@@ -50,8 +55,8 @@ class MultiPortTank {
   /// shared: e0, ε, rule, e_max, smooth band, refill stop and the total power limit; ports in the order of
   /// their slices in the torque vector. \throws std::invalid_argument naming the field or port for an
   /// unusable config (no port, an empty or repeated name, a port of 0 dofs, a bad limit, and everything
-  /// validate(TankConfig) refuses).
-  MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports);
+  /// validate(TankConfig) refuses). tick_period_s: T [s], as EnergyTank's (needed by a recharge only).
+  MultiPortTank(const TankConfig& shared, std::vector<TankPort> ports, double tick_period_s = 0.0);
 
   std::size_t dofs() const noexcept { return dofs_; }  ///< the torque vector's size: Σ ports' dofs
   std::size_t port_count() const noexcept { return ports_.size(); }
@@ -98,7 +103,9 @@ class MultiPortTank {
   double level() const noexcept { return level_j_; }                    ///< e_k [J], shared by the ports
   double level_change_j() const noexcept { return books_.change_j(); }  ///< e_k − e0 [J], exact
   double spent() const noexcept { return books_.spent_j(); }            ///< ê_k [J]: Σ over the ports, exactly
-  double refilled() const noexcept { return books_.refilled_j(); }      ///< accepted refills [J]
+  double refilled() const noexcept { return books_.refilled_j(); }      ///< accepted refills [J], recharge included
+  double recharged() const noexcept { return EnergyBooks::to_joules(recharged_quanta_); }  ///< [J], part of refilled()
+  EnergyBooks::Quanta recharged_quanta() const noexcept { return recharged_quanta_; }     ///< exact
   const EnergyBooks& books() const noexcept { return books_; }
   bool depleted() const noexcept { return level_j_ <= config_.threshold_j; }  ///< e_k <= ε
   const TankConfig& config() const noexcept { return config_; }
@@ -157,6 +164,8 @@ class MultiPortTank {
   double level_j_;
   double band_offset_j_;  // what a smooth band's profile reads (energy_tank.hpp: band level)
   detail::FaultLatch latch_;
+  detail::Charger charger_;                   // off unless recharge_w > 0
+  EnergyBooks::Quanta recharged_quanta_ = 0;  // the charger's part of books_.refilled_quanta()
 };
 
 }  // namespace etank::tank

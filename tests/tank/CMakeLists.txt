@@ -1,9 +1,9 @@
 etank_add_test(tank_test
   SOURCES energy_tank_test.cpp task_energy_test.cpp passivity_monitor_test.cpp tank_variants_test.cpp
-    tank_ports_test.cpp gate_shaping_test.cpp tank_fields_test.cpp
+    tank_ports_test.cpp gate_shaping_test.cpp tank_fields_test.cpp recharge_test.cpp
   LIBS etank_tank)
 etank_add_test(tank_property_test
-  SOURCES tank_property_test.cpp
+  SOURCES tank_property_test.cpp recharge_property_test.cpp
   LIBS etank_tank rapidcheck)
 # The tick's fail-closed contract: faults at random ticks, the latch, noexcept (static checks).
 etank_add_test(tank_fault_test

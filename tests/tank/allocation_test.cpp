@@ -63,6 +63,29 @@ TEST(TankAllocation, AConfiguredTankOfPortsGatesAndUpdatesWithoutAllocating) {
   EXPECT_EQ(tank.level(), 5.0);
 }
 
+// The recharge is arithmetic on the books, plain and ported: no allocation either, through depletion and back.
+TEST(TankAllocation, RechargingTanksAllocateNothing) {
+  TankConfig config;
+  config.initial_energy_j = 1.0;
+  config.max_energy_j = 2.0;
+  config.recharge_w = 5.0;
+  EnergyTank plain(config, 0.002);
+  ConfiguredTank ported(config, {{"arm", 5, std::nullopt}, {"gripper", 2, std::nullopt}}, 0.002);
+  const std::vector<double> w(7, 1.0), qdot(7, 2.0), dq(7, 0.01);
+  std::vector<double> factors(7), w_bar(7);
+  const long before = testing_support::allocations_so_far();
+  for (int k = 0; k < 1000; ++k) {
+    passed(plain.gate(w, w_bar));
+    energy_of(plain.update_with_displacement(w_bar, dq));
+    passed(ported.gate_factors(w, qdot, factors));
+    for (int i = 0; i < 7; ++i) w_bar[i] = factors[i] * w[i];
+    energy_of(ported.update_with_displacement(w_bar, dq));
+  }
+  EXPECT_EQ(testing_support::allocations_so_far() - before, 0);
+  EXPECT_GT(plain.recharged(), 0.0);
+  EXPECT_GT(ported.recharged(), 0.0);
+}
+
 // A fault is a status, not an exception with a message: refusing a bad input, and every call while the tank
 // is closed, allocates nothing either (a throw used to build a std::string).
 TEST(TankAllocation, FaultsAndTheClosedTankAllocateNothing) {
