@@ -17,7 +17,8 @@ REFUSED = {"number": math.nan, "optional number": math.nan, "choice": "sometimes
 # A value of each setting away from its default, together valid (the exact rule lets e_max and the refill stop
 # apply).
 ACCEPTED = {"initial_energy_j": 5.0, "threshold_j": 0.5, "rule": "exact", "max_energy_j": 10.0,
-            "smooth_band_j": 0.25, "smooth_profile": "linear", "power_limit_w": 7.0, "refill_stop_j": 8.0}
+            "smooth_band_j": 0.25, "smooth_profile": "linear", "power_limit_w": 7.0, "refill_stop_j": 8.0,
+            "recharge_w": 3.0}
 
 
 def test_the_list_names_every_setting_once_with_its_flag():
@@ -41,7 +42,8 @@ def test_every_setting_is_a_keyword_the_tank_checks_under_its_name(surface, fiel
     assert "\n" not in str(error.value)
 
 
-@pytest.mark.parametrize("tank", [lambda: etank.EnergyTank(**ACCEPTED), lambda: etank.MultiPortTank("all:2", **ACCEPTED)],
+@pytest.mark.parametrize("tank", [lambda: etank.EnergyTank(tick_period_s=0.01, **ACCEPTED),
+                                  lambda: etank.MultiPortTank("all:2", tick_period_s=0.01, **ACCEPTED)],
                          ids=["EnergyTank", "MultiPortTank"])
 def test_every_setting_reads_back_under_its_keyword(tank):
     made = tank()

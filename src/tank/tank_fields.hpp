@@ -49,7 +49,7 @@ constexpr void for_each_tank_field(Visitor&& visit) {
   visit(TankField<UpdateRule>{"rule", "--tank-rule", "", "Tank update rule: no_refill (the paper) or exact",
                               &TankConfig::rule});
   visit(TankField<std::optional<double>>{"max_energy_j", "--tank-max", "J",
-                                         "Saturation of refills e_max (exact rule only; default: none)",
+                                         "Capacity e_max that refills and the recharge fill the tank up to (exact rule or --tank-recharge; default: none)",
                                          &TankConfig::max_energy_j});
   visit(TankField<double>{"smooth_band_j", "--tank-smooth-band", "J",
                           "Width b of the band [ε, ε+b] over which the gate fades the torque out; 0 = the hard switch",
@@ -64,6 +64,9 @@ constexpr void for_each_tank_field(Visitor&& visit) {
                                          "Level at or above which refills are refused (exact rule only; default: "
                                          "none)",
                                          &TankConfig::refill_stop_j});
+  visit(TankField<double>{"recharge_w", "--tank-recharge", "W",
+                          "Recharge at P_in up to e_max (--tank-max, required with it), with either rule; 0 = off",
+                          &TankConfig::recharge_w});
 }
 
 /// How many settings the list holds.

@@ -211,6 +211,7 @@ TEST(ConfigTest, EveryTankSettingRoundTripsThroughTheYaml) {
   c.tank.smooth_profile = tank::GateProfile::linear;
   c.tank.power_limit_w = 7.0;
   c.tank.refill_stop_j = 8.0;
+  c.tank.recharge_w = 3.0;
   validate(c);
   const std::string yaml = to_yaml(c);
   const TrainConfig back = parse_train_config(yaml, "resolved");

@@ -90,6 +90,9 @@ TEST(TankFields, ValidationErrorsNameASettingOfTheList) {
       {"power_limit_w", with([](TankConfig& c) { c.power_limit_w = 0.0; })},
       {"refill_stop_j", with([](TankConfig& c) { c.refill_stop_j = 1.0; })},
       {"refill_stop_j", with([](TankConfig& c) { c.rule = UpdateRule::exact; c.refill_stop_j = 0.0; })},
+      {"recharge_w", with([](TankConfig& c) { c.recharge_w = -1.0; })},
+      {"recharge_w", with([](TankConfig& c) { c.recharge_w = 1.0; })},  // no e_max to recharge up to
+      {"max_energy_j", with([](TankConfig& c) { c.recharge_w = 1.0; c.max_energy_j = 1e30; })},
   };
   for (const Case& c : cases) {
     try {
