@@ -108,7 +108,8 @@ void bind_tanks(py::module_& m) {
     using Tank = typename std::remove_reference_t<decltype(cls)>::type;
     cls.def_property_readonly("level", &Tank::level, "e_k [J]")
         .def_property_readonly("spent", &Tank::spent, "ê_k [J]: the energy that left the tank")
-        .def_property_readonly("refilled", &Tank::refilled, "accepted refills [J]")
+        .def_property_readonly("refilled", &Tank::refilled, "accepted refills [J], the recharge included")
+        .def_property_readonly("recharged", &Tank::recharged, "the recharge booked since reset() [J]")
         .def_property_readonly("depleted", &Tank::depleted, "level <= threshold")
         .def_property_readonly("gate_factor", [](const Tank& t) { return t.gate_factor(); },
                                "σ(e) ∈ [0, 1]: the share of the torque the level lets through (before power limits)")
@@ -137,10 +138,14 @@ void bind_tanks(py::module_& m) {
 
   py::class_<tank::EnergyTank> energy_tank(m, "EnergyTank");
   energy_tank
-      .def(py::init([](const py::kwargs& settings) {
-             return tank::EnergyTank(tank_config_of(settings, "EnergyTank"));
+      .def(py::init([](double tick_period_s, const py::kwargs& settings) {
+             return tank::EnergyTank(tank_config_of(settings, "EnergyTank"), tick_period_s);
            }),
-           ("One tank port. Keywords, each a setting of the tank:\n" + tank_keywords_doc()).c_str())
+           py::kw_only(), py::arg("tick_period_s") = 0.0,
+           ("One tank port. tick_period_s: T [s], the interval each update accounts (needed by recharge_w only). "
+            "Keywords, each a setting of the tank:\n" +
+            tank_keywords_doc())
+               .c_str())
       .def("gate", &gated<tank::EnergyTank>, py::arg("w"), py::arg("qdot") = py::none(), gate_doc)
       .def("update", &updated<tank::EnergyTank>, py::arg("w"), py::arg("q_before"), py::arg("q_after"),
           "Accounts one interval with w held constant; returns the energy that left the tank [J]")
@@ -150,10 +155,11 @@ void bind_tanks(py::module_& m) {
 
   py::class_<tank::MultiPortTank> multi_port_tank(m, "MultiPortTank");
   multi_port_tank
-      .def(py::init([](const py::handle& ports, const py::kwargs& settings) {
-             return tank::MultiPortTank(tank_config_of(settings, "MultiPortTank"), tank_ports_of(ports));
+      .def(py::init([](const py::handle& ports, double tick_period_s, const py::kwargs& settings) {
+             return tank::MultiPortTank(tank_config_of(settings, "MultiPortTank"), tank_ports_of(ports),
+                                        tick_period_s);
            }),
-           py::arg("ports"),
+           py::arg("ports"), py::kw_only(), py::arg("tick_period_s") = 0.0,
            ("Several named ports sharing one level: ports as the CLI's text ('arm:7@50,gripper:2') or a list of "
             "(name, dofs[, power_limit_w]); the torque vector is the ports' slices in order. power_limit_w "
             "bounds their sum. Keywords, each a setting of the shared tank:\n" +

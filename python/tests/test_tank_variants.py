@@ -149,3 +149,32 @@ def test_passivized_passes_the_velocity_to_a_power_limited_tank():
     assert guard.filter([4.0], [0.0], [1.0])[0] == pytest.approx(1.0, abs=1e-15)  # 4 W predicted, 1 W allowed
     with pytest.raises(ValueError, match="qdot"):
         guard.filter([4.0], [0.1])
+
+
+def test_a_recharging_tank_gains_p_in_t_per_update_up_to_e_max():
+    tank = etank.EnergyTank(initial_energy_j=1.0, max_energy_j=1.75, recharge_w=4.0, tick_period_s=0.125)
+    assert tank.recharge_w == 4.0
+    for level in (1.5, 1.75, 1.75):  # 0.5 J per update, then full
+        assert tank.update_with_displacement([0.0], [0.0]) == 0.0  # the port's flow: the charge is apart
+        assert tank.level == level
+    assert tank.recharged == 0.75 and tank.refilled == 0.75
+    with pytest.raises(ValueError, match="tick period"):
+        etank.EnergyTank(initial_energy_j=1.0, max_energy_j=2.0, recharge_w=1.0)
+    with pytest.raises(ValueError, match="recharge_w = 1 needs max_energy_j"):
+        etank.EnergyTank(initial_energy_j=1.0, recharge_w=1.0, tick_period_s=0.01)
+
+
+def test_an_environment_recharges_at_its_physics_rate_and_the_passivity_check_counts_the_charge():
+    env = etank.make("pendulum", tank_mode="inference", initial_energy_j=0.2, max_energy_j=0.5, recharge_w=0.5,
+                     max_episode_steps=300)
+    env.reset(seed=3)
+    rng = np.random.default_rng(3)
+    levels = []
+    for _ in range(300):
+        _, _, terminated, truncated, info = env.step(rng.uniform(-1.0, 1.0, size=env.action_size))
+        levels.append(info["tank_level_j"])
+        assert info["passivity_residual_j"] <= 1e-6  # the charger's joules are supplied work, not a violation
+        if terminated or truncated:
+            break
+    assert max(levels) <= 0.5
+    assert info["energy_spent_j"] > 0.2  # more than e0 has left the tank: the charge paid for the rest

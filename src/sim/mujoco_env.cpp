@@ -46,7 +46,8 @@ MujocoEnv::MujocoEnv(ModelPtr model, TaskSpec task, PhysicsOptions options,
                      const TransducerFactory& make_transducer)
     : model_(std::move(model)),
       gate_enabled_(options.gate_enabled),
-      tank_(options.tank, options.tank_ports),
+      // The tank's tick is the physics step: the recharge, if any, is P_in·timestep per substep.
+      tank_(options.tank, options.tank_ports, model_->opt.timestep),
       monitor_(options.passivity_tolerance_j) {
   assert(model_ != nullptr);
   // The passivity check needs MuJoCo's own E = potential + kinetic energy, whatever the MJCF says.
@@ -129,6 +130,7 @@ core::StepResult MujocoEnv::step(std::span<const double> action) {
   std::fill(tau_sum_.begin(), tau_sum_.end(), 0.0);
   double delta_e_j = 0.0;
   double port_work_j = 0.0;
+  const double recharged_before_j = tank_.recharged();
   for (int substep = 0; substep < substeps_; ++substep) {
     run_substep(action);
     delta_e_j += substep_delta_e_j_;
@@ -139,7 +141,9 @@ core::StepResult MujocoEnv::step(std::span<const double> action) {
 
   // e_k − e0 rather than e_k: the constant e0 cancels in r_k, and its rounding (2⁻¹³ J at 1e12 J) would not.
   const double storage_after_j = mechanical_energy_j() + tank_.level_change_j();
-  const double residual_j = monitor_.record(storage_j_, storage_after_j, port_work_j);
+  // A recharge is work supplied to the storage through a port of its own (the charger's), not by the plant.
+  const double charge_j = tank_.recharged() - recharged_before_j;
+  const double residual_j = monitor_.record(storage_j_, storage_after_j, port_work_j + charge_j);
   storage_j_ = storage_after_j;
 
   core::StepResult result;
