@@ -95,6 +95,14 @@ void BM_TankVariant_RefillStop(benchmark::State& state) {
   etank::tank::EnergyTank tank(config);
   run(state, tank, false);
 }
+void BM_TankVariant_Recharge(benchmark::State& state) {  // charging every tick, then held at e_max
+  TankConfig config;
+  config.initial_energy_j = 1e6;
+  config.max_energy_j = 2e6;
+  config.recharge_w = 1e3;  // 1 J per 1 ms tick, far above the 3.5e-4 J the bench's torque draws
+  etank::tank::EnergyTank tank(config, 1e-3);
+  run(state, tank, false);
+}
 void BM_TankVariant_TwoPorts(benchmark::State& state) {  // arm (DoF − 1) + gripper (1), each limited
   const auto dofs = static_cast<std::size_t>(state.range(0));
   TankConfig config = paper();
@@ -112,6 +120,7 @@ BENCHMARK(BM_TankVariant_LinearBand)->Arg(7);
 BENCHMARK(BM_TankVariant_CosineBand)->Arg(7);
 BENCHMARK(BM_TankVariant_PowerLimit)->Arg(7);
 BENCHMARK(BM_TankVariant_RefillStop)->Arg(7);
+BENCHMARK(BM_TankVariant_Recharge)->Arg(7);
 BENCHMARK(BM_TankVariant_TwoPorts)->Arg(7);
 BENCHMARK(BM_TankVariant_TwoPortsNoLimit)->Arg(7);
 
