@@ -38,6 +38,7 @@ from ._etank import (  # noqa: F401  (the public names)
     env_names,
     initial_energy_above,
     initialize_process,
+    tank_fields,
     tank_modes,
 )
 from .envs import Env, gymnasium_id, make, register_gymnasium_ids  # noqa: F401
@@ -62,5 +63,6 @@ __all__ = [
     "make",
     "register_gymnasium_ids",
     "register_task",
+    "tank_fields",
     "tank_modes",
 ]
