@@ -27,7 +27,7 @@ set_source_files_properties(reproduce_pendulum_command.cpp reproduce_budget_comm
 target_link_libraries(etank PRIVATE etank_tank etank_io etank_runtime etank_envs etank_experiments CLI11::CLI11 fmt::fmt etank_warnings)
 # `etank train` needs the libtorch learner.
 if(TARGET etank_rl)
-  target_sources(etank PRIVATE train_command.cpp bench_learner_command.cpp replay_evaluations_command.cpp)
+  target_sources(etank PRIVATE train_command.cpp budget_flags.cpp bench_learner_command.cpp replay_evaluations_command.cpp)
   target_link_libraries(etank PRIVATE etank_rl etank_config)
   target_compile_definitions(etank PRIVATE ETANK_HAVE_RL)
 endif()

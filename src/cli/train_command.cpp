@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/budget_flags.hpp"
 #include "cli/commands.hpp"
 #include "cli/env_options.hpp"
 #include "cli/validators.hpp"
@@ -42,6 +43,7 @@ struct TrainCommandOptions {
   bool overwrite = false;
   std::string tank_init_from;     // a task-energy output directory: e0 = its recommended e0 × scale
   double tank_init_scale = 1.0;
+  BudgetFlags budget;             // energy limits relative to a measured policy (cli/budget_flags.hpp)
   EnvOptions env;
 };
 
@@ -55,6 +57,7 @@ std::vector<std::string> setting_flags() {
                                     "--force",  "--force-periodic", "--passivity-tol",   "--no-buffer-checkpoint",
                                     "--overwrite"};
   tank::for_each_tank_field([&](const auto& setting) { flags.emplace_back(setting.flag); });
+  flags.insert(flags.end(), budget_flag_names().begin(), budget_flag_names().end());
   return flags;
 }
 
@@ -122,6 +125,7 @@ config::TrainConfig new_run_config(const TrainCommandOptions& o, CLI::App* comma
   });
   if (given(command, "--tank-init-from")) c.tank.initial_energy_j = initial_energy_from(o, command);
   if (given(command, "--tank-ports")) c.tank.ports = flags.tank_ports;
+  apply_budget_flags(o.budget, *command, c);
   config::validate(c);
   return c;
 }
@@ -243,6 +247,7 @@ void add_train_command(CLI::App& app) {
   train->add_option("--tank-init-scale", options->tank_init_scale, "Multiplies the e0 of --tank-init-from")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  add_budget_flags(*train, options->budget);
   train->callback([options, train] { run_train(*options, train); });
 }
 

@@ -7,7 +7,7 @@ namespace etank::experiments {
 BudgetProfile budget_profile(const std::string& name) {
   // full: configs/cheetah.yaml unchanged (the zoo's HalfCheetah SAC: [256, 256], 1M steps), four budgets and
   // four penalties, three seeds — hours per run: for `--launcher slurm`.
-  if (name == "full") return {"full", {}, {0.25, 0.5, 0.75, 1.0}, {0.25, 0.5, 1.0, 2.0}, 2.0, 5.0, 10, "0,1,2"};
+  if (name == "full") return {"full", {}, {0.25, 0.5, 0.75, 1.0}, {0.5, 1.0, 2.0, 4.0}, 2.0, 5.0, 10, "0,1,2"};
   if (name == "quick") {
     // Differences from full: [64, 64] networks, 300 training episodes (300k steps) instead of 1000, 5000 random
     // warm-up steps instead of 10000, evaluated every 25 episodes on 5 episodes (as the config), three budgets
@@ -17,7 +17,7 @@ BudgetProfile budget_profile(const std::string& name) {
             {"sac.hidden_layers=[64,64]", "schedule.training_episodes=300", "schedule.learning_starts=5000",
              "sac.buffer_capacity=300000"},
             {0.25, 0.5, 1.0},
-            {0.5, 1.0, 2.0},
+            {1.0, 2.0, 4.0},
             2.0,
             5.0,
             5,

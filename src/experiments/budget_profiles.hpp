@@ -14,7 +14,8 @@ struct BudgetProfile {
   std::vector<std::string> overrides;  // `--set` overrides of every training run, after the config file
   // φ_P: P_in = scale × P∞, φ∞'s measured mean outflow power [W] (the tank's booked Δe per second).
   std::vector<double> power_scales;
-  // φ_λ: λ = scale × v∞ / P∞ [reward per W]: at scale 1, spending φ∞'s power costs what φ∞'s speed earns.
+  // φ_λ: λ = scale / P∞ [reward per W]: at scale 1, spending φ∞'s mean power costs one unit of reward a step
+  // (on the Cheetah, whose reward is its speed in m/s, as much as 1 m/s earns).
   std::vector<double> penalty_scales;
   double capacity_s = 2.0;             // e_max = capacity_s × P_in [J]; every episode starts full (e0 = e_max)
   double window_s = 5.0;               // W of the bound e_max + P_in·W that the report checks [s]

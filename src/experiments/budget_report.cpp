@@ -33,6 +33,7 @@ struct RunFigures {
   std::uint64_t seed = 0;
   double speed_m_s = NAN, outflow_power_w = NAN, joint_power_w = NAN, eval_return = NAN;
   double inference_window_j = NAN, training_window_j = NAN;
+  double largest_step_outflow_j = NAN;  // the largest Δe of one agent step in inference [J]
   double p_in_w = NAN, e_max_j = NAN, lambda_per_w = NAN;  // φ_P: its budget; φ_λ: its penalty
   int depletions = 0;
   // The bound a tank refilled at P (e_max = capacity × P) puts on W seconds: φ_P's own, or for φ∞ and φ_λ the
@@ -55,8 +56,13 @@ double number_at(const json& j, const char* key, const fs::path& where) {
   return j.at(key).get<double>();
 }
 
-// The largest outflow over window_s seconds of any episode of an evaluation, and its control period.
-std::pair<double, double> inference_window(const fs::path& eval_dir, double window_s) {
+struct InferenceWindow {
+  double max_window_j = 0.0, largest_step_j = 0.0, control_dt_s = 0.0;
+};
+
+// The largest outflow over window_s seconds of any episode of an evaluation, its largest single step's, and
+// its control period.
+InferenceWindow inference_window(const fs::path& eval_dir, double window_s) {
   const std::string path = (eval_dir / "steps.csv").string();
   const io::CsvTable table = io::read_csv(path);
   if (table.rows.empty()) throw UserError(path + " has no step");
@@ -64,11 +70,14 @@ std::pair<double, double> inference_window(const fs::path& eval_dir, double wind
                     delta_e = table.column("delta_e");
   const double dt_s = std::stod(table.rows[0][t]) / (std::stod(table.rows[0][step]) + 1.0);
   tank::EnergyWindow window(static_cast<std::size_t>(std::max(1.0, std::round(window_s / dt_s))));
+  double largest_step_j = 0.0;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     if (i > 0 && table.rows[i][episode] != table.rows[i - 1][episode]) window.reset();
-    window.add(std::stod(table.rows[i][delta_e]));
+    const double step_j = std::stod(table.rows[i][delta_e]);
+    window.add(step_j);
+    largest_step_j = std::max(largest_step_j, step_j);
   }
-  return {window.max_j(), dt_s};
+  return {window.max_j(), largest_step_j, dt_s};
 }
 
 double training_window(const fs::path& train_dir) {
@@ -89,8 +98,10 @@ RunFigures run_figures(const BudgetStudyOptions& o, const std::string& agent, do
   r.seed = seed;
   const fs::path eval_dir = budget_run_dir(o, "eval", agent, r.setting, seed);
   const json summary = read_json(eval_dir / "summary.json");
-  const auto [window_j, dt_s] = inference_window(eval_dir, o.profile.window_s);
-  r.inference_window_j = window_j;
+  const InferenceWindow inference = inference_window(eval_dir, o.profile.window_s);
+  const double dt_s = inference.control_dt_s;
+  r.inference_window_j = inference.max_window_j;
+  r.largest_step_outflow_j = inference.largest_step_j;
   r.training_window_j = training_window(budget_run_dir(o, "train", agent, r.setting, seed));
   r.eval_return = number_at(summary, "mean_return", eval_dir / "summary.json");
   r.outflow_power_w = number_at(summary, "mean_energy_spent_j", eval_dir / "summary.json") /
@@ -105,7 +116,7 @@ RunFigures run_figures(const BudgetStudyOptions& o, const std::string& agent, do
     r.e_max_j = o.profile.capacity_s * refill_w;
   }
   if (agent == kBudgetAgentPenalty)
-    r.lambda_per_w = scale * unconstrained.mean_forward_velocity_m_s / unconstrained.mean_outflow_power_w;
+    r.lambda_per_w = scale / unconstrained.mean_outflow_power_w;
   r.bound_j = refill_w * (o.profile.capacity_s + o.profile.window_s);
   return r;
 }
@@ -125,6 +136,8 @@ json to_json(const RunFigures& r) {
           {"inference_max_window_energy_j", r.inference_window_j},
           {"training_max_window_energy_j", number(r.training_window_j)},
           {"bound_j", r.bound_j},
+          {"inference_excess_over_bound_j", std::max(0.0, r.inference_window_j - r.bound_j)},
+          {"inference_largest_step_outflow_j", r.largest_step_outflow_j},
           {"keeps_bound_in_inference", keeps_bound(r.inference_window_j, r.bound_j)},
           {"keeps_bound_in_training", keeps_bound(r.training_window_j, r.bound_j)},
           {"p_in_w", number(r.p_in_w)},
@@ -189,15 +202,17 @@ void plot_figures(const BudgetStudyOptions& o, const std::vector<RunFigures>& ru
   PlotSpec tradeoff{fmt::format("Forward speed against mean outflow power — {} profile, {} seed(s), band: min–max "
                                 "over seeds", o.profile.name, o.seeds.size()),
                     "mean outflow power [W]", "forward speed [m/s]", false, {}};
+  tradeoff.markers = true;
   tradeoff.series.push_back(as_series("φ_∞ (no budget)", setting_means(runs, kBudgetAgentUnconstrained)));
-  tradeoff.series.push_back(as_series("φ_P (recharging tank, P_in = scale·P_∞)", setting_means(runs, kBudgetAgentTank)));
+  tradeoff.series.push_back(as_series("φ_P (recharging tank, P_{in} = scale·P_∞)", setting_means(runs, kBudgetAgentTank)));
   tradeoff.series.push_back(as_series("φ_λ (reward − λ·power)", setting_means(runs, kBudgetAgentPenalty)));
   render_band_plot(tradeoff, figures / "speed_vs_power.png");
 
   // x: the refill power whose bound applies (φ_P: P_in; the others: their own mean power); y: energy.
-  PlotSpec window{fmt::format("Largest energy out over W = {} s against the bound e_max + P·W (line), e_max = {} s·P",
+  PlotSpec window{fmt::format("Largest energy out over W = {} s against the bound e_{{max}} + P·W (line), e_{{max}} = {} s·P",
                               o.profile.window_s, o.profile.capacity_s),
-                  "refill power P [W] (φ_P: P_in; φ_∞, φ_λ: their mean power)", "energy over W [J]", false, {}};
+                  "refill power P [W] (φ_P: P_{in}; φ_∞, φ_λ: their mean power)", "energy over W [J]", true, {}};
+  window.markers = true;
   auto points = [&](const std::string& agent, bool training, const std::string& label) {
     std::vector<RunFigures> mine;
     for (const auto& r : runs)
@@ -224,8 +239,11 @@ void plot_figures(const BudgetStudyOptions& o, const std::vector<RunFigures>& ru
   double p_max = 0.0;
   for (const auto& s : window.series) p_max = std::max(p_max, *std::max_element(s.x.begin(), s.x.end()));
   const double slope = o.profile.capacity_s + o.profile.window_s;
-  window.series.push_back({"bound e_max + P·W", {0.0, p_max}, {0.0, slope * p_max}, {0.0, slope * p_max},
-                           {0.0, slope * p_max}});
+  // The bound is a line through the origin: drawn from a tenth of the smallest power (a log axis has no 0).
+  double p_min = p_max;
+  for (const auto& s : window.series) p_min = std::min(p_min, *std::min_element(s.x.begin(), s.x.end()));
+  const std::vector<double> xs{0.1 * p_min, p_max}, bound{slope * 0.1 * p_min, slope * p_max};
+  window.series.push_back({"bound e_{max} + P·W", xs, bound, bound, bound});
   render_band_plot(window, figures / "window_energy.png");
 }
 
@@ -241,13 +259,25 @@ std::string verdicts_markdown(const std::vector<RunFigures>& runs, const Measure
     }
     return fmt::format("{} of {}", kept, total);
   };
+  double largest_excess_j = 0.0, its_step_j = 0.0;
+  for (const auto& r : runs) {
+    if (r.agent == kBudgetAgentTank && r.inference_window_j - r.bound_j > largest_excess_j) {
+      largest_excess_j = r.inference_window_j - r.bound_j;
+      its_step_j = r.largest_step_outflow_j;
+    }
+  }
   std::string md = "## Verdicts\n\n";
   md += fmt::format("- **Who keeps the bound** (largest energy out over W ≤ e_max + P·W): φ_P {} runs in inference, "
-                    "{} in training (its own P_in: the tank enforces it). φ_λ {} in inference, {} in training, and "
-                    "φ∞ {} in inference, against the bound of a tank refilled at their own mean power: a penalty "
-                    "limits the mean, not the peaks.\n",
+                    "{} in training, with its own P_in. φ_λ {} in inference, {} in training, and φ∞ {} in "
+                    "inference, against the bound of a tank refilled at their own mean power.\n",
                     count(kBudgetAgentTank, false), count(kBudgetAgentTank, true), count(kBudgetAgentPenalty, false),
                     count(kBudgetAgentPenalty, true), count(kBudgetAgentUnconstrained, false));
+  if (largest_excess_j > 0.0)
+    md += fmt::format("  φ_P's largest excess in inference: {:.2f} J, against a largest one-step outflow of {:.2f} J "
+                      "in that run — the gate's overshoot in the physics step where the level crosses ε (README, the "
+                      "recharging tank), which recurs with a charger: the tank's guarantee is e_max + P_in·W plus one "
+                      "physics step's outflow.\n",
+                      largest_excess_j, its_step_j);
   const auto tank = setting_means(runs, kBudgetAgentTank), penalty = setting_means(runs, kBudgetAgentPenalty);
   md += "- **Who runs faster at equal mean power** (φ_P's speed interpolated between its settings):";
   bool any = false;
@@ -261,11 +291,13 @@ std::string verdicts_markdown(const std::vector<RunFigures>& runs, const Measure
   md += any ? "\n" : " no φ_λ setting's mean power falls inside the range φ_P's settings span: not comparable here.\n";
   md += fmt::format("- **What the budget costs** (against φ∞: {:.2f} m/s at {:.1f} W, seed means):",
                     unconstrained_mean.mean_forward_velocity_m_s, unconstrained_mean.mean_outflow_power_w);
+  if (!(unconstrained_mean.mean_forward_velocity_m_s > 0.0))
+    return md + " φ∞ does not run forward, so a fraction of its speed means nothing here.\n\n";
   for (const auto& m : tank)
     md += fmt::format(" P_in = {}·P∞ → {:.0f} % of the speed at {:.0f} % of the power;", m.scale,
                       100.0 * m.speed_m_s / unconstrained_mean.mean_forward_velocity_m_s,
                       100.0 * m.power_w / unconstrained_mean.mean_outflow_power_w);
-  return md + "\n";
+  return md + "\n\n";
 }
 
 std::string runs_markdown(const std::vector<RunFigures>& runs) {
@@ -289,7 +321,7 @@ void write_budget_report(const BudgetStudyOptions& o) {
   MeasuredGait mean_unconstrained;
   for (auto seed : o.seeds) {
     const fs::path measured_dir = budget_run_dir(o, "eval", kBudgetAgentUnconstrained, "", seed);
-    const double dt_s = inference_window(measured_dir, o.profile.window_s).second;
+    const double dt_s = inference_window(measured_dir, o.profile.window_s).control_dt_s;
     const MeasuredGait gait = read_measured_gait(measured_dir, dt_s);
     mean_unconstrained.mean_outflow_power_w += gait.mean_outflow_power_w / static_cast<double>(o.seeds.size());
     mean_unconstrained.mean_forward_velocity_m_s += gait.mean_forward_velocity_m_s / static_cast<double>(o.seeds.size());

@@ -5,7 +5,7 @@
 //        power, v∞ [m/s] its mean forward speed;
 //   φ_P  trained with the recharging tank (Extended State: the level in the observation, the gate cuts the
 //        torque when the budget is spent): P_in = scale × P∞, e_max = capacity_s × P_in, e0 = e_max;
-//   φ_λ  the soft alternative: reward − λ·(outflow power), λ = scale × v∞ / P∞, tank off;
+//   φ_λ  the soft alternative: reward − λ·(outflow power), λ = scale / P∞, tank off;
 // every policy evaluated (φ_P with its own tank, the others without), and the report: forward speed against
 // mean power for both methods, and the largest energy out over a window W against the bound e_max + P_in·W, in
 // training (progress.csv's max_window_energy) and in inference (steps.csv).

@@ -117,8 +117,8 @@ std::string panel_script(const PlotSpec& spec, const std::vector<fs::path>& data
     if (i) s += ", \\\n     ";
     s += fmt::format("{} using 1:3:4 with filledcurves fs transparent solid 0.18 noborder lc rgb '{}' notitle, ",
                      file, colour);
-    s += fmt::format("{} using 1:2 with lines lw 2 lc rgb '{}' title {}", file, colour,
-                     quoted(spec.series[i].label));
+    s += fmt::format("{} using 1:2 with {} lw 2 lc rgb '{}' title {}", file,
+                     spec.markers ? "linespoints pt 7 ps 1.2" : "lines", colour, quoted(spec.series[i].label));
   }
   for (std::size_t i = 0; i < spec.reference_lines.size(); ++i) {
     const ReferenceLine& line = spec.reference_lines[i];

@@ -29,6 +29,7 @@ struct PlotSpec {
   std::vector<BandSeries> series;
   bool integer_x = false;  // x counts something (epochs, steps): whole-number ticks only
   std::vector<ReferenceLine> reference_lines = {};
+  bool markers = false;    // a point at every x (curves through a few settings, single runs)
 };
 
 enum class Band { min_max, standard_deviation };

@@ -20,3 +20,10 @@ etank_add_test(pendulum_claims_test
 etank_add_test(budget_plan_test
   SOURCES budget_plan_test.cpp
   LIBS etank_experiments)
+if(TARGET etank_rl)
+  # The energy-budget study on the smoke profile (seconds of training per run) and its bad input.
+  etank_add_test(budget_study_test
+    SOURCES budget_study_test.cpp
+    LIBS etank_config nlohmann_json::nlohmann_json)
+  add_dependencies(budget_study_test etank)
+endif()
